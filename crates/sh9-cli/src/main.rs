@@ -3,9 +3,11 @@
 #![forbid(unsafe_code)]
 
 mod cmd;
+mod coeffs_input;
 mod error;
 mod figure;
 mod input;
+mod num;
 mod output;
 mod progress;
 
@@ -38,9 +40,9 @@ enum Command {
     Coeffs(cmd::coeffs::CoeffsArgs),
     /// Benchmarks: projection vs a streaming read, end-to-end vs decode.
     Bench(cmd::bench::BenchArgs),
-    /// E(n) or the band-limited radiance of a coefficients JSON at directions.
+    /// E(n) or the band-limited radiance of a coefficients JSON or a map at directions.
     Eval(cmd::eval::EvalArgs),
-    /// A coefficients JSON as GLSL/HLSL/WGSL or for three.js, Babylon.js, Filament, Unity, glTF.
+    /// A coefficients JSON or a map as GLSL/HLSL/WGSL or for three.js, Babylon.js, Filament, Unity, glTF.
     Export(cmd::export::ExportArgs),
     /// The browser viewer on 127.0.0.1: drop a map, see and shape its coefficients.
     View(cmd::view::ViewArgs),

@@ -347,7 +347,7 @@ fn bad_inputs_fail_cleanly() {
         (
             vec!["eval", "/nonexistent.json", "--dir", "0,1,0"],
             1,
-            "cannot read",
+            "/nonexistent.json: no such file",
         ),
         (
             vec!["eval", bad.to_str().unwrap(), "--dir", "0,1,0"],

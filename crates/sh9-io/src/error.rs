@@ -100,9 +100,10 @@ impl IoError {
         }
     }
 
-    /// Maps an `std::io::Error` met while reading `file`.
-    #[cfg_attr(all(target_arch = "wasm32", target_os = "unknown"), allow(dead_code))]
-    pub(crate) fn from_read(file: &str, e: &std::io::Error) -> Self {
+    /// Maps an `std::io::Error` met while reading `file` (public so that the
+    /// front ends word a missing or unreadable file of any kind as sh9-io
+    /// does: `FILE: no such file`).
+    pub fn from_read(file: &str, e: &std::io::Error) -> Self {
         match e.kind() {
             std::io::ErrorKind::NotFound => IoError::NotFound {
                 file: file.to_owned(),

@@ -129,8 +129,8 @@ pub fn run(args: BenchArgs) -> Result<()> {
     println!("|---|---|---|---|---|");
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     for f in &args.files {
-        let bytes =
-            std::fs::read(f).map_err(|e| CliError::runtime(format!("{}: {e}", f.display())))?;
+        let bytes = std::fs::read(f)
+            .map_err(|e| sh9_io::IoError::from_read(&f.display().to_string(), &e))?;
         files.push((f.display().to_string(), bytes));
     }
     if args.upsample {

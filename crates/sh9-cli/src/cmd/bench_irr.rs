@@ -144,7 +144,7 @@ fn brute_64x32(img: &ImageView, layout: &EnvLayout) -> Result<()> {
     run("f32", setup32, &|| irradiance_at(&t32, &normals));
     run("f64", setup64, &|| irradiance_at_f64(&t64, &normals));
     println!(
-        "\nT = {} normals, S = {} texels, T S = {:.3e} pairs. CPU time counts every thread of the process (1/100 s ticks).\n",
+        "\nT = {} normals, S = {} texels, T S = {} pairs. CPU time counts every thread of the process (1/100 s ticks).\n",
         normals.len(),
         t32.len(),
         pairs

@@ -247,14 +247,18 @@ pub fn run(args: CoeffsArgs) -> Result<()> {
                         json!({"schema": output::SCHEMA, "input": name, "error": e.to_string()})
                     );
                 }
-                eprintln!("error: {e}");
+                // A single input's error is printed once, by main.
+                if inputs.len() > 1 {
+                    eprintln!("error: {e}");
+                }
                 if first_err.is_none() {
                     first_err = Some(e);
                 }
             }
         }
     }
-    if args.json {
+    // A single input that failed leaves stdout empty (no `[]`).
+    if args.json && !(inputs.len() == 1 && failed == 1) {
         let v = if docs.len() == 1 && inputs.len() == 1 {
             docs.pop().unwrap()
         } else {

@@ -122,8 +122,9 @@ pub fn compare(
     let phi = metrics::total_intensity(&coeffs);
     if phi[3].is_nan() || phi[3] <= 0.0 {
         return Err(CliError::runtime(format!(
-            "{}: the map has no light (total intensity {:.3e}); relative errors are undefined",
-            input.name, phi[3]
+            "{}: the map has no light (total intensity {}); relative errors are undefined",
+            input.name,
+            crate::num::sig(phi[3], 3)
         )));
     }
     let report = metrics::compare_maps(&sh, &exact.values, &out, phi).map_err(CliError::runtime)?;

@@ -1,8 +1,8 @@
 //! `sh9 eval`: E(n) (or the band-limited radiance) of a coefficients
-//! document at given directions, for scripts and tests.
+//! document or an environment map at given directions, for scripts and tests.
 
 use crate::error::{CliError, Result};
-use crate::output;
+use crate::input::EnvArgs;
 use clap::{Args, ValueEnum};
 use serde_json::json;
 use sh9::Frame;
@@ -11,6 +11,7 @@ use std::path::PathBuf;
 
 const EXAMPLES: &str = "Examples:
   sh9 eval sky.json --dir 0,1,0                 # irradiance facing up (probe frame)
+  sh9 eval grace_probe.hdr --dir 0,1,0          # a map is projected first, as sh9 coeffs does
   sh9 eval sky.json --dir 1,0,0 --dir 0,0,-1 --json
   sh9 eval sky.json --frame threejs --dir 0,1,0 # the direction is in three.js's frame
   printf '0 1 0\\n1 0 0\\n' | sh9 eval sky.json   # directions from stdin, one per line";
@@ -26,9 +27,14 @@ pub enum Quantity {
 #[derive(Args, Debug)]
 #[command(before_help = EXAMPLES)]
 pub struct EvalArgs {
-    /// A coefficients document written by `sh9 coeffs --json` (sh9.coeffs/1).
-    #[arg(value_name = "COEFFS.json")]
-    pub input: PathBuf,
+    /// A coefficients document written by `sh9 coeffs --json` (sh9.coeffs/1),
+    /// or an environment map (or a directory of six faces), projected first
+    /// as `sh9 coeffs` does. None: the embedded default map.
+    #[arg(value_name = "COEFFS.json|MAP")]
+    pub input: Option<PathBuf>,
+
+    #[command(flatten)]
+    pub env: EnvArgs,
 
     /// A direction x,y,z (normalised; repeatable). Without --dir, directions
     /// are read from standard input, one per line, as x y z or x,y,z.
@@ -71,11 +77,11 @@ pub fn parse_dir(s: &str, what: &str) -> Result<[f64; 3]> {
 }
 
 pub fn run(a: EvalArgs) -> Result<()> {
-    let name = a.input.display().to_string();
-    let text = std::fs::read_to_string(&a.input)
-        .map_err(|e| CliError::runtime(format!("{name}: cannot read: {e}")))?;
-    let probe = output::read_coeffs_json(&text, &name)?;
-    let c = sh9::frame::convert(&probe, Frame::Probe, a.frame);
+    let input = crate::coeffs_input::load_coeffs(a.input.as_deref(), &a.env)?;
+    for w in &input.warnings {
+        eprintln!("warning: {w}");
+    }
+    let c = sh9::frame::convert(&input.coeffs, Frame::Probe, a.frame);
     let mut dirs = Vec::new();
     for s in &a.dirs {
         dirs.push(parse_dir(s, "--dir")?);
@@ -103,8 +109,9 @@ pub fn run(a: EvalArgs) -> Result<()> {
     } else {
         for d in &dirs {
             let e = eval(*d);
-            // 17 significant digits: round-trips f64 for scripts comparing values.
-            let _ = writeln!(out, "{:.17e} {:.17e} {:.17e}", e[0], e[1], e[2]);
+            // The shortest decimal that reads back as the same f64 (Rust's
+            // Display): exact for scripts, short for people (README).
+            let _ = writeln!(out, "{} {} {}", e[0], e[1], e[2]);
         }
     }
     let _ = out.flush();

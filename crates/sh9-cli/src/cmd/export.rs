@@ -2,6 +2,7 @@
 //! `--format`, `--rotate*`, `--window*`, plus the `min_irradiance` report.
 
 use crate::error::{CliError, Result};
+use crate::num::{sig, signed_sig};
 use crate::output;
 use clap::Args;
 use serde_json::{json, Map, Value};
@@ -15,6 +16,7 @@ use std::path::PathBuf;
 const EXAMPLES: &str = "Examples:
   sh9 coeffs --json sky.hdr > sky.json
   sh9 export sky.json --format threejs         # SphericalHarmonics3.fromArray data
+  sh9 export sky.hdr --format babylon          # a map is projected first, as sh9 coeffs does
   sh9 export sky.json --format glsl -o sh.glsl # irradiance(n) with the values baked in
   sh9 export sky.json --format filament --window auto
   sh9 export sky.json --format unity --rotate 90,0,0";
@@ -229,12 +231,13 @@ pub fn shape(c: &ShCoeffs, a: &ShapeArgs) -> Result<(ShCoeffs, Shaping)> {
         };
         sh.notes.push(match report.cutoff {
             Some(c) => format!(
-                "windowed: {} cutoff {c:.6}{}; energy of E changed {:+.3e} (relative), max |dE| {:.6e} ({:.3e} of max E)",
+                "windowed: {} cutoff {}{}; energy of E changed {} (relative), max |dE| {} ({} of max E)",
                 report.family.name(),
+                sig(c, 6),
                 if report.auto { " (auto: largest cutoff with E >= 0)" } else { "" },
-                report.change.energy_rel,
-                report.change.max_abs_diff,
-                report.change.max_rel_diff
+                signed_sig(report.change.energy_rel, 3),
+                sig(report.change.max_abs_diff, 6),
+                sig(report.change.max_rel_diff, 3)
             ),
             None => "window auto: E(n) >= 0 already, no window applied".into(),
         });
@@ -336,13 +339,18 @@ pub fn export_text(
     )
 }
 
-/// `sh9 export COEFFS.json --format F`.
+/// `sh9 export COEFFS.json|MAP --format F`.
 #[derive(Args, Debug)]
 #[command(before_help = EXAMPLES)]
 pub struct ExportArgs {
-    /// A coefficients document written by `sh9 coeffs --json` (sh9.coeffs/1).
-    #[arg(value_name = "COEFFS.json")]
+    /// A coefficients document written by `sh9 coeffs --json` (sh9.coeffs/1),
+    /// or an environment map (or a directory of six faces), projected first
+    /// as `sh9 coeffs` does.
+    #[arg(value_name = "COEFFS.json|MAP")]
     pub input: PathBuf,
+
+    #[command(flatten)]
+    pub env: crate::input::EnvArgs,
 
     #[command(flatten)]
     pub shape: ShapeArgs,
@@ -357,10 +365,11 @@ pub struct ExportArgs {
 }
 
 pub fn run(a: ExportArgs) -> Result<()> {
-    let name = a.input.display().to_string();
-    let text = std::fs::read_to_string(&a.input)
-        .map_err(|e| CliError::runtime(format!("{name}: cannot read: {e}")))?;
-    let probe = output::read_coeffs_json(&text, &name)?;
+    let input = crate::coeffs_input::load_coeffs(Some(&a.input), &a.env)?;
+    for w in &input.warnings {
+        eprintln!("warning: {w}");
+    }
+    let (name, probe) = (input.name, input.coeffs);
     let (shaped, mut sh) = shape(&probe, &a.shape)?;
     let in_frame = sh9::frame::convert(&shaped, Frame::Probe, a.frame);
     sh.min = Some(min_irradiance(&in_frame));

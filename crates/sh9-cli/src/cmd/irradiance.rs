@@ -156,8 +156,7 @@ pub fn check_budget(out: &EnvLayout, input_texels: usize, force: bool) -> Result
     let pairs = t * input_texels as u128;
     if pairs > BRUTE_BUDGET && !force {
         return Err(CliError::usage(format!(
-            "the exact sum would take {t} output x {input_texels} input texels = {pairs:.3e} pairs, above the limit of {BRUTE_BUDGET} (about half a minute on two cores); use a smaller --size or pass --force",
-            pairs = pairs as f64
+            "the exact sum would take {t} output x {input_texels} input texels = {pairs} pairs, above the limit of {BRUTE_BUDGET} (about half a minute on two cores); use a smaller --size or pass --force"
         )));
     }
     Ok(())

@@ -249,9 +249,7 @@ pub fn prepare_lighting(a: &RenderArgs) -> Result<Prepared> {
         None
     };
     let mut coeffs = if let Some(p) = &a.coeffs {
-        let text = std::fs::read_to_string(p)
-            .map_err(|e| CliError::runtime(format!("{}: {e}", p.display())))?;
-        crate::output::read_coeffs_json(&text, &p.display().to_string())?
+        crate::coeffs_input::read_coeffs_file(p)?
     } else if a.only {
         ShCoeffs::zero()
     } else {

@@ -65,7 +65,7 @@ pub fn run(args: ViewArgs) -> Result<()> {
         None => None,
         Some(p) => {
             let bytes = std::fs::read(p)
-                .map_err(|e| CliError::runtime(format!("{}: cannot read: {e}", p.display())))?;
+                .map_err(|e| sh9_io::IoError::from_read(&p.display().to_string(), &e))?;
             // Decode once here so a bad file fails now, with the CLI's message.
             sh9_io::load_bytes(&bytes, &p.display().to_string())?;
             let name = p
