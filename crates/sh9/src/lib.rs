@@ -20,6 +20,7 @@
 
 pub mod basis;
 pub mod coeffs;
+pub mod fit;
 pub mod frame;
 pub mod image;
 pub mod irradiance;
