@@ -32,6 +32,7 @@ pub mod quadrature;
 pub mod reference;
 pub mod ringing;
 pub mod rotation;
+pub mod sh;
 pub mod window;
 
 pub use coeffs::ShCoeffs;

@@ -211,31 +211,51 @@ pub fn project_samples(samples: impl IntoIterator<Item = Sample>) -> ShCoeffs {
 /// are merged in row order.
 const ROWS_PER_TASK: usize = 16;
 
-#[cfg(feature = "parallel")]
 fn rows_reduce(h: usize, f: impl Fn(usize) -> Accumulator + Sync) -> Accumulator {
+    rows_reduce_with(h, f, Accumulator::new, Accumulator::merge)
+}
+
+/// Sums `f(y)` over rows `0..h` with `merge`, starting from `zero()`: fixed
+/// blocks of [`ROWS_PER_TASK`] rows summed in order, the blocks (in
+/// parallel with the `parallel` feature) merged in order, so the result is
+/// the same bits on any thread count. Shared with [`crate::sh::project`].
+#[cfg(feature = "parallel")]
+pub(crate) fn rows_reduce_with<T: Send>(
+    h: usize,
+    f: impl Fn(usize) -> T + Sync,
+    zero: impl Fn() -> T + Sync,
+    merge: impl Fn(T, T) -> T + Sync,
+) -> T {
     use rayon::prelude::*;
-    let blocks: Vec<Accumulator> = (0..h.div_ceil(ROWS_PER_TASK))
+    let blocks: Vec<T> = (0..h.div_ceil(ROWS_PER_TASK))
         .into_par_iter()
-        .map(|b| block_sum(b, h, &f))
+        .map(|b| block_sum(b, h, &f, &zero, &merge))
         .collect();
-    blocks
-        .into_iter()
-        .fold(Accumulator::new(), Accumulator::merge)
+    blocks.into_iter().fold(zero(), &merge)
 }
 
 #[cfg(not(feature = "parallel"))]
-fn rows_reduce(h: usize, f: impl Fn(usize) -> Accumulator) -> Accumulator {
+pub(crate) fn rows_reduce_with<T>(
+    h: usize,
+    f: impl Fn(usize) -> T,
+    zero: impl Fn() -> T,
+    merge: impl Fn(T, T) -> T,
+) -> T {
     (0..h.div_ceil(ROWS_PER_TASK))
-        .map(|b| block_sum(b, h, &f))
-        .fold(Accumulator::new(), Accumulator::merge)
+        .map(|b| block_sum(b, h, &f, &zero, &merge))
+        .fold(zero(), &merge)
 }
 
 /// Rows `[b * ROWS_PER_TASK, ...)` summed in order.
-fn block_sum(b: usize, h: usize, f: impl Fn(usize) -> Accumulator) -> Accumulator {
+fn block_sum<T>(
+    b: usize,
+    h: usize,
+    f: impl Fn(usize) -> T,
+    zero: impl Fn() -> T,
+    merge: impl Fn(T, T) -> T,
+) -> T {
     let end = ((b + 1) * ROWS_PER_TASK).min(h);
-    (b * ROWS_PER_TASK..end)
-        .map(f)
-        .fold(Accumulator::new(), Accumulator::merge)
+    (b * ROWS_PER_TASK..end).map(f).fold(zero(), merge)
 }
 
 /// One row of a layout with precomputed direction and solid-angle tables
