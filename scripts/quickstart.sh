@@ -1,9 +1,23 @@
 #!/usr/bin/env bash
 # Builds sh9 and runs the main job, `sh9 coeffs`, on the embedded default
 # map (Poly Haven "Royal Esplanade", CC0). Extra arguments go to `sh9 coeffs`.
+#
+# Two builds, so the first result comes early: the light binary (no GPU
+# stack: cargo feature `gpu` off) prints the coefficients, then the full
+# binary (GPU renderer, browser viewer) replaces it at target/release/sh9.
+# The second build reuses every artifact of the first (scripts/
+# check-light-build.sh keeps it so) and compiles only the GPU stack.
+# Progress goes to stderr (cargo's own lines), the coefficients to stdout.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+say() { echo "== sh9 quick start: $*" >&2; }
+say "the first build takes minutes (on 2 cores: the coefficients after about 2 minutes when quiet, the full binary after about 6 more; longer on a busy machine). cargo shows its progress below."
+say "step 1/3: the Rust toolchain"
 bash scripts/setup.d/00-rust.sh
 . "$HOME/.cargo/env" 2>/dev/null || true
-cargo build --release -q -p sh9-cli
+say "step 2/3: building the light sh9 (CPU commands) for the first result"
+cargo build --release -p sh9-cli --no-default-features
 ./target/release/sh9 coeffs "$@"
+say "step 3/3: building the full sh9 (adds the GPU renderer: sh9 render, sh9 figures) into target/release/sh9"
+cargo build --release -p sh9-cli
+say "done: target/release/sh9 is the full binary; see the README for what to run next"

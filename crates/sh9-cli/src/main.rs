@@ -47,9 +47,17 @@ enum Command {
     /// The browser viewer on 127.0.0.1: drop a map, see and shape its coefficients.
     View(cmd::view::ViewArgs),
     /// Render a mesh or sphere lit by the nine coefficients on the GPU (PNG or EXR).
+    #[cfg(feature = "gpu")]
     Render(cmd::render::RenderArgs),
+    /// Render a mesh or sphere lit by the nine coefficients on the GPU (not in this light build).
+    #[cfg(not(feature = "gpu"))]
+    Render(cmd::no_gpu::NoGpuArgs),
     /// RH2001 Figures 3-6: a sphere lit by one hand-set coefficient each.
+    #[cfg(feature = "gpu")]
     Figures(cmd::figures::FiguresArgs),
+    /// RH2001 Figures 3-6 on the GPU (not in this light build).
+    #[cfg(not(feature = "gpu"))]
+    Figures(cmd::no_gpu::NoGpuArgs),
     /// An irradiance environment map (any layout), from the nine coefficients or by the exact sum.
     Irradiance(cmd::irradiance::Args),
     /// The irradiance map both ways: error (% of total intensity) and speed, as in RH2001 section 3.
@@ -67,8 +75,14 @@ fn main() {
         Command::Eval(a) => cmd::eval::run(a),
         Command::Export(a) => cmd::export::run(a),
         Command::View(a) => cmd::view::run(a),
+        #[cfg(feature = "gpu")]
         Command::Render(a) => cmd::render::run(a),
+        #[cfg(feature = "gpu")]
         Command::Figures(a) => cmd::figures::run(a),
+        #[cfg(not(feature = "gpu"))]
+        Command::Render(a) => cmd::no_gpu::run("render", a),
+        #[cfg(not(feature = "gpu"))]
+        Command::Figures(a) => cmd::no_gpu::run("figures", a),
         Command::Irradiance(a) => cmd::irradiance::run(a),
         Command::Compare(a) => cmd::compare::run(a),
         Command::BenchIrradiance(a) => cmd::bench_irr::run(a),

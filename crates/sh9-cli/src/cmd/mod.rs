@@ -5,7 +5,11 @@ pub mod coeffs;
 pub mod compare;
 pub mod eval;
 pub mod export;
+#[cfg(feature = "gpu")]
 pub mod figures;
 pub mod irradiance;
+#[cfg(not(feature = "gpu"))]
+pub mod no_gpu;
+#[cfg(feature = "gpu")]
 pub mod render;
 pub mod view;
