@@ -10,7 +10,7 @@
 # Progress goes to stderr (cargo's own lines), the coefficients to stdout.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-say() { echo "== sh9 quick start: $*" >&2; }
+say() { printf '== sh9 quick start [%dm%02ds]: %s\n' $((SECONDS / 60)) $((SECONDS % 60)) "$*" >&2; }
 say "the first build takes minutes (on 2 cores: the coefficients after about 2 minutes when quiet, the full binary after about 6 more; longer on a busy machine). cargo shows its progress below."
 say "step 1/3: the Rust toolchain"
 bash scripts/setup.d/00-rust.sh
