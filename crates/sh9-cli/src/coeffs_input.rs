@@ -46,6 +46,8 @@ fn not_coefficients(name: &str) -> CliError {
 
 /// A coefficients JSON file only (`sh9 render --coeffs`), converted to the
 /// probe frame.
+// Only `sh9 render` reads it: unused in a binary without the `gpu` feature.
+#[cfg_attr(not(feature = "gpu"), allow(dead_code))]
 pub fn read_coeffs_file(path: &Path) -> Result<ShCoeffs> {
     let name = path.display().to_string();
     let bytes = read(path)?;
