@@ -4,6 +4,7 @@
 //! a colour bar with its scale, and a line of figures. Drawn into an RGBA8
 //! buffer with a built-in 5x7 font (no font files, no dependencies).
 
+pub mod fit;
 mod font;
 
 use crate::cmd::compare::Comparison;
@@ -17,7 +18,7 @@ pub struct Canvas {
     pub rgba: Vec<u8>,
 }
 
-type Rgb = [u8; 3];
+pub(crate) type Rgb = [u8; 3];
 
 const BG: Rgb = [255, 255, 255];
 const INK: Rgb = [20, 20, 20];

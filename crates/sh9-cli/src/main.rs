@@ -22,6 +22,7 @@ const EXAMPLES: &str = "Examples:
   sh9 irradiance grace_probe.hdr -o irr.exr     # irradiance map from the nine coefficients
   sh9 compare grace_probe.hdr --figure cmp.png  # SH vs the exact integral: error and speed
   sh9 render --env grace_probe.hdr -o out.png   # GPU render lit by the nine coefficients
+  sh9 fit --sphere ball.exr --json       # lighting from a picture of a diffuse ball
   sh9 figures figs/                      # the paper's Figures 3-6
   sh9 view grace_probe.hdr               # browser viewer on 127.0.0.1
 
@@ -60,6 +61,8 @@ enum Command {
     Figures(cmd::no_gpu::NoGpuArgs),
     /// An irradiance environment map (any layout), from the nine coefficients or by the exact sum.
     Irradiance(cmd::irradiance::Args),
+    /// Lighting from an image of a diffuse ball or a surface with normals (inverse of render).
+    Fit(cmd::fit::FitArgs),
     /// The irradiance map both ways: error (% of total intensity) and speed, as in RH2001 section 3.
     Compare(cmd::compare::Args),
     /// Benchmarks of sh9 irradiance / compare (docs/irradiance.md); run with --release.
@@ -85,6 +88,7 @@ fn main() {
         Command::Figures(a) => cmd::no_gpu::run("figures", a),
         Command::Irradiance(a) => cmd::irradiance::run(a),
         Command::Compare(a) => cmd::compare::run(a),
+        Command::Fit(a) => cmd::fit::run(a),
         Command::BenchIrradiance(a) => cmd::bench_irr::run(a),
     };
     if let Err(e) = result {

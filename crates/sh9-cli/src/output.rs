@@ -23,6 +23,33 @@ pub fn matrices_json(c: &ShCoeffs) -> Value {
     Value::Array(ms.iter().map(|m| json!(m)).collect())
 }
 
+/// The paper-style rows of the nine coefficients and the three 4x4
+/// irradiance matrices: the body of every coefficients table.
+pub fn coeffs_table(c: &ShCoeffs) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let _ = writeln!(s, "{:>6} {:>12} {:>12} {:>12}", "", "R", "G", "B");
+    for (i, name) in basis::NAMES.iter().enumerate() {
+        let v = c.c[i];
+        let _ = writeln!(s, "{name:>6} {:>12.6} {:>12.6} {:>12.6}", v[0], v[1], v[2]);
+    }
+    let _ = writeln!(
+        s,
+        "Irradiance matrices (E(n) = n^T M n, n = (x, y, z, 1), RH2001 eq. 12):"
+    );
+    for (ch, m) in ["R", "G", "B"].iter().zip(sh9::matrices(c).iter()) {
+        for (k, row) in m.iter().enumerate() {
+            let lead = if k == 0 { *ch } else { " " };
+            let _ = writeln!(
+                s,
+                "  {lead} [{:>11.6} {:>11.6} {:>11.6} {:>11.6}]",
+                row[0], row[1], row[2], row[3]
+            );
+        }
+    }
+    s
+}
+
 /// The fields every coefficient document carries, besides the per-input ones.
 pub fn convention_fields(frame: Frame) -> serde_json::Map<String, Value> {
     let mut m = serde_json::Map::new();

@@ -6,7 +6,7 @@ use crate::output;
 use clap::Args;
 use rayon::prelude::*;
 use serde_json::{json, Map, Value};
-use sh9::{basis, Frame, ShCoeffs};
+use sh9::{Frame, ShCoeffs};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -122,25 +122,7 @@ pub fn table(r: &CoeffsResult) -> String {
         r.input.image.height,
         r.frame.name()
     );
-    let _ = writeln!(s, "{:>6} {:>12} {:>12} {:>12}", "", "R", "G", "B");
-    for (i, name) in basis::NAMES.iter().enumerate() {
-        let c = r.coeffs.c[i];
-        let _ = writeln!(s, "{name:>6} {:>12.6} {:>12.6} {:>12.6}", c[0], c[1], c[2]);
-    }
-    let _ = writeln!(
-        s,
-        "Irradiance matrices (E(n) = n^T M n, n = (x, y, z, 1), RH2001 eq. 12):"
-    );
-    for (ch, m) in ["R", "G", "B"].iter().zip(sh9::matrices(&r.coeffs).iter()) {
-        for (k, row) in m.iter().enumerate() {
-            let lead = if k == 0 { *ch } else { " " };
-            let _ = writeln!(
-                s,
-                "  {lead} [{:>11.6} {:>11.6} {:>11.6} {:>11.6}]",
-                row[0], row[1], row[2], row[3]
-            );
-        }
-    }
+    s.push_str(&output::coeffs_table(&r.coeffs));
     let _ = write!(
         s,
         "solid angle sum {:.9} (4 pi = {:.9})",

@@ -7,6 +7,8 @@ pub mod eval;
 pub mod export;
 #[cfg(feature = "gpu")]
 pub mod figures;
+pub mod fit;
+pub mod fit_output;
 pub mod irradiance;
 #[cfg(not(feature = "gpu"))]
 pub mod no_gpu;

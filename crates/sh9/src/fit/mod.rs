@@ -34,7 +34,7 @@ pub mod sphere;
 pub use error::{Exclusions, FitError};
 pub use estimate::{fit, Conditioning, Fit, Residuals};
 pub use samples::{buffer_samples, sphere_samples, PixelPolicy, Sample, SampleSet};
-pub use sphere::{circle_from_mask, Circle, SphereCamera, SphereGeometry};
+pub use sphere::{circle_from_image, circle_from_mask, Circle, SphereCamera, SphereGeometry};
 
 use crate::coeffs::ShCoeffs;
 

@@ -204,6 +204,18 @@ pub fn circle_from_mask(mask: &[bool], width: usize) -> Option<Circle> {
     })
 }
 
+/// The circle of the pixels brighter than `black` in some channel: a ball
+/// rendered or shot against a black background (`sh9 render --background
+/// '#000000'`). `None` when fewer than 13 pixels are.
+pub fn circle_from_image(img: &crate::ImageView, black: f64) -> Option<Circle> {
+    let mask: Vec<bool> = img
+        .data
+        .chunks_exact(3)
+        .map(|p| p.iter().any(|&v| f64::from(v) > black))
+        .collect();
+    circle_from_mask(&mask, img.width)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
