@@ -5,8 +5,6 @@
 use assert_cmd::Command;
 use serde_json::Value;
 use sh9::ShCoeffs;
-use sh9_render::camera::Camera;
-use sh9_render::cpu_ref::intersect;
 use std::f64::consts::PI;
 use std::path::Path;
 
@@ -58,7 +56,10 @@ fn coeffs_of(doc: &Value) -> ShCoeffs {
 /// radiance `albedo / pi * E(n)` in linear float, black around it. Returns
 /// the image and the outline's radius in pixels: `tan(asin(1/4)) /
 /// tan(20 deg) * H/2`.
+#[cfg(feature = "gpu")]
 fn perspective_ball(size: usize) -> (sh9_io::Image, f64) {
+    use sh9_render::camera::Camera;
+    use sh9_render::cpu_ref::intersect;
     let d = 4.0;
     let cam = Camera {
         eye: [0.0, 0.0, d],
@@ -95,6 +96,8 @@ fn save(img: &sh9_io::Image, path: &Path) {
     sh9_io::save(path, img, &sh9_io::SaveOptions::default()).unwrap();
 }
 
+// sh9-render (the camera) is built with the default feature `gpu`.
+#[cfg(feature = "gpu")]
 #[test]
 fn perspective_ball_is_fitted_back() {
     // (a) Known coefficients, sh9 render's camera, fitted back within 1e-6
