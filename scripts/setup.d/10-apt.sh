@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Debian packages: Mesa's software Vulkan (lavapipe) and GL (llvmpipe)
-# drivers for the GPU tests. Skipped when already present.
+# drivers for the GPU tests, and the shader compilers. Skipped when already
+# present.
 set -euo pipefail
-pkgs=(mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri)
+# glslang-tools and spirv-tools compile and validate the shader exports
+# (test.d/15-shaders.sh).
+pkgs=(mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri glslang-tools spirv-tools)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Python bindings: a virtual environment at .venv (gitignored) with maturin,
 # numpy, pytest, dask[distributed] and mypy (for the typing test) from PyPI,
-# and the sh9 package built from ./python and installed into it -- the
-# README's install command,
-# `python3 -m venv .venv && .venv/bin/pip install ./python`.
+# and the sh9 wheel, built once by `maturin build --release` into .whl/
+# (the abi3 wheel a user installs: the README's second install command) and
+# installed into .venv. test.d/25-wheel.sh installs the same file into a
+# fresh venv, so the wheel is built once per change, not once per use.
+# (`pip install ./python`, the README's first command, runs the same
+# maturin build through pip.)
 #
 # Idempotent: the venv and its tools are reused when they import; the sh9
 # wheel is rebuilt only when a file it is built from has changed (a hash of
@@ -56,10 +59,18 @@ if ! command -v cargo >/dev/null 2>&1; then
   echo "sh9 setup (python): cargo not found (scripts/setup.d/00-rust.sh installs it)" >&2
   exit 1
 fi
-echo "building and installing the sh9 Python package (pip install ./python)" >&2
+echo "building the sh9 wheel (maturin build --release, into .whl/) and installing it into $venv" >&2
+# Its own target dir: the extension is a release build with pyo3's
+# extension-module feature, which shares nothing with the debug workspace.
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$repo/target-py}"
-# --no-build-isolation: build with the maturin installed above instead of
-# fetching another copy into a throw-away environment on every install.
-PATH="$venv/bin:$PATH" "$venv/bin/python" -m pip install -q --no-build-isolation --force-reinstall --no-deps ./python
+rm -rf "$repo/.whl"
+PATH="$venv/bin:$PATH" "$venv/bin/maturin" build --release --quiet -m python/Cargo.toml \
+  --interpreter "$venv/bin/python" --out "$repo/.whl" >&2
+wheels=("$repo"/.whl/sh9-*.whl)
+if [ "${#wheels[@]}" -ne 1 ] || [ ! -f "${wheels[0]}" ]; then
+  echo "sh9 setup (python): expected one wheel in .whl/, found: ${wheels[*]}" >&2
+  exit 1
+fi
+"$venv/bin/python" -m pip install -q --force-reinstall --no-deps "${wheels[0]}"
 "$venv/bin/python" -c 'import sh9' || { echo "sh9 setup (python): the installed package does not import" >&2; exit 1; }
 echo "$hash" > "$stamp"

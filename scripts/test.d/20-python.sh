@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
 # Python bindings: (re)installs the package when its sources changed
-# (scripts/setup.d/20-python.sh, a no-op when up to date), builds the CLI
-# for the parity tests, runs pytest on python/tests. pytest's exit 5 (no
+# (scripts/setup.d/20-python.sh, a no-op when up to date), takes the shared
+# debug CLI (scripts/debug-bin.sh) for the parity tests, runs pytest on python/tests. pytest's exit 5 (no
 # test collected) is a failure.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 . "$HOME/.cargo/env" 2>/dev/null || true
 bash scripts/setup.d/20-python.sh
-target="${CARGO_TARGET_DIR:-$PWD/target}"
-cargo build -q -p sh9-cli
-export SH9_CLI="$target/debug/sh9"
+SH9_CLI="$(bash scripts/debug-bin.sh)"
+export SH9_CLI
 set +e
 .venv/bin/python -m pytest python/tests -q -p no:cacheprovider
 rc=$?

@@ -14,7 +14,7 @@ for pkg in three @babylonjs/core; do
     exit 1
   fi
 done
-cargo build -q -p sh9-cli
-export SH9_BIN="${CARGO_TARGET_DIR:-$PWD/target}/debug/sh9"
+SH9_BIN="$(bash scripts/debug-bin.sh)"
+export SH9_BIN
 cd tests/engines
 node --test

@@ -10,10 +10,8 @@ if [ ! -f web/dist/index.html ]; then
   echo "40-browser: web/dist/ is missing; run bash scripts/setup.d/40-web.sh first" >&2
   exit 1
 fi
-# The sh9 binary that embeds the page just built.
-cargo build -q -p sh9-cli
-export SH9_BIN="${CARGO_TARGET_DIR:-target}/debug/sh9"
-SH9_BIN="$(cd "$(dirname "$SH9_BIN")" && pwd)/$(basename "$SH9_BIN")"
+# The shared debug sh9 (scripts/debug-bin.sh); it embeds web/dist.
+SH9_BIN="$(bash scripts/debug-bin.sh)"
 export SH9_BIN
 cd web
 rm -rf test-artifacts && mkdir -p test-artifacts
