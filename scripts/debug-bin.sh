@@ -14,4 +14,10 @@ if [ ! -x "$bin" ]; then
   echo "debug-bin: $bin was not built by cargo test --workspace --no-run" >&2
   exit 1
 fi
+# A light build (--no-default-features) left at the same path by hand would
+# lack `sh9 render`: say so instead of failing later.
+if "$bin" render --help 2>/dev/null | grep -q 'not in this light build'; then
+  echo "debug-bin: $bin is a light build without the gpu feature; rebuild it: cargo build -p sh9-cli" >&2
+  exit 1
+fi
 echo "$bin"

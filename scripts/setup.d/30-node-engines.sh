@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Node.js (>= 18, for node:test) and the engines' npm packages the engine
-# tests run (three, @babylonjs/core; versions pinned in
+# tests run (three, @babylonjs/core, @babylonjs/loaders; versions pinned in
 # tests/engines/package.json and package-lock.json).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -22,7 +22,7 @@ cd tests/engines
 # Reinstall only when the lock changed (npm ci wipes node_modules).
 stamp=node_modules/.sh9-lock-sha
 want=$(sha256sum package-lock.json | cut -d' ' -f1)
-if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ] || [ ! -d node_modules/three ] || [ ! -d node_modules/@babylonjs/core ]; then
+if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ] || [ ! -d node_modules/three ] || [ ! -d node_modules/@babylonjs/core ] || [ ! -d node_modules/@babylonjs/loaders ]; then
   npm ci --no-audit --no-fund --loglevel=error
   echo "$want" > "$stamp"
 fi

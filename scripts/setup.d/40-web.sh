@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
-# The browser viewer (web/, served by `sh9 view`): the wasm32 Rust target,
-# the wasm-bindgen CLI at the version crates/sh9-wasm pins, Node.js >= 20.19
-# (Vite 7), Debian's chromium for the browser tests, the page's npm packages
-# (npm ci) and its build into web/dist/, which the sh9 binary embeds.
-# Idempotent: each step is skipped when already done.
+# The browser viewer (web/, served by `sh9 view`): Node.js >= 20.19 (Vite 7),
+# Debian's chromium for the browser tests and the page's npm packages (npm
+# ci) -- what the page's tests need.
+#
+# The built page, web/dist/, is committed (the README says why), so neither
+# the quick start nor the tests build it. Only to rebuild it after changing
+# its sources (scripts/web-sources.sh lists them; test.d/05-web-current.sh
+# fails until it is rebuilt), run this with SH9_BUILD_WEB=1: it also installs
+# the wasm32 Rust target and the wasm-bindgen CLI at the version
+# crates/sh9-wasm pins, and runs web/build.sh. The page is also built when
+# web/dist/index.html is missing. Idempotent: each step is skipped when done.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 . "$HOME/.cargo/env" 2>/dev/null || true
@@ -19,25 +25,7 @@ apt_install() {
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "$@" >/dev/null
 }
 
-# 1. Rust target for the page's core.
-if ! rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
-  echo "installing the wasm32-unknown-unknown Rust target" >&2
-  rustup target add wasm32-unknown-unknown
-fi
-
-# 2. wasm-bindgen CLI, exactly the version the crate pins (=0.2.x).
-wb_version="$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' crates/sh9-wasm/Cargo.toml)"
-if [ -z "$wb_version" ]; then
-  echo "sh9 setup: cannot read the pinned wasm-bindgen version from crates/sh9-wasm/Cargo.toml" >&2
-  exit 1
-fi
-if ! wasm-bindgen --version 2>/dev/null | grep -q " $wb_version\$"; then
-  echo "installing wasm-bindgen-cli $wb_version (a few minutes)" >&2
-  cargo install -q wasm-bindgen-cli --version "$wb_version" --locked 2>/dev/null \
-    || cargo install -q wasm-bindgen-cli --version "$wb_version" --force
-fi
-
-# 3. Node.js (Vite 7 needs >= 20.19) and npm.
+# 1. Node.js (Vite 7 needs >= 20.19) and npm.
 node_ok() {
   command -v node >/dev/null && command -v npm >/dev/null &&
     node -e 'const [a,b]=process.versions.node.split(".").map(Number);process.exit(a>20||(a===20&&b>=19)?0:1)'
@@ -50,14 +38,14 @@ if ! node_ok; then
   exit 1
 fi
 
-# 4. Chromium for the browser tests (driven by playwright-core, never a
+# 2. Chromium for the browser tests (driven by playwright-core, never a
 #    downloaded browser).
 if [ ! -x /usr/bin/chromium ]; then
   echo "installing Debian's chromium (browser tests)" >&2
   apt_install chromium
 fi
 
-# 5. npm packages, reinstalled only when the lock file changed.
+# 3. npm packages, reinstalled only when the lock file changed.
 stamp=web/node_modules/.sh9-lock-stamp
 lock_sum="$(sha256sum web/package-lock.json | cut -d' ' -f1)"
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$lock_sum" ]; then
@@ -66,5 +54,28 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$lock_sum" ]; then
   echo "$lock_sum" > "$stamp"
 fi
 
-# 6. The page itself (wasm + bindings + Vite) into web/dist/.
-bash web/build.sh
+# 4. The page itself (wasm + bindings + Vite) into web/dist/, only when
+#    asked or missing; first the wasm toolchain.
+build_web="${SH9_BUILD_WEB:-0}"
+[ -f web/dist/index.html ] || build_web=1
+if [ "$build_web" = 1 ]; then
+  # Rust target for the page's core.
+  if ! rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
+    echo "installing the wasm32-unknown-unknown Rust target" >&2
+    rustup target add wasm32-unknown-unknown
+  fi
+
+  # wasm-bindgen CLI, exactly the version the crate pins (=0.2.x).
+  wb_version="$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' crates/sh9-wasm/Cargo.toml)"
+  if [ -z "$wb_version" ]; then
+    echo "sh9 setup: cannot read the pinned wasm-bindgen version from crates/sh9-wasm/Cargo.toml" >&2
+    exit 1
+  fi
+  if ! wasm-bindgen --version 2>/dev/null | grep -q " $wb_version\$"; then
+    echo "installing wasm-bindgen-cli $wb_version (a few minutes)" >&2
+    cargo install -q wasm-bindgen-cli --version "$wb_version" --locked 2>/dev/null \
+      || cargo install -q wasm-bindgen-cli --version "$wb_version" --force
+  fi
+
+  bash web/build.sh
+fi
