@@ -27,7 +27,7 @@ hash="$(for p in "${inputs[@]}"; do
 if [ "${1:-}" = --check ]; then
   have="$(cat web/dist/SOURCES.sha256 2>/dev/null || echo none)"
   if [ "$have" != "$hash" ]; then
-    echo "web/dist is stale: built from sources $have, the sources are now $hash. Rebuild and commit it: bash scripts/setup.d/40-web.sh (tools) && bash web/build.sh && git add web/dist" >&2
+    echo "web/dist is stale: built from sources $have, the sources are now $hash. Rebuild and commit it: SH9_BUILD_WEB=1 bash scripts/setup.d/40-web.sh (installs the tools, runs web/build.sh) && git add web/dist" >&2
     exit 1
   fi
   echo "web/dist is current with its sources ($hash)" >&2
