@@ -93,7 +93,7 @@ def test_layouts() -> None:
     assert np.array_equal(sh9.project(square), sh9.project(square, layout="angular"))
     with pytest.raises(ValueError, match="a latlong map must be twice as wide as tall"):
         sh9.project(square, layout="latlong")
-    with pytest.raises(ValueError, match="unknown layout 'cube-ish'.*latlong, angular"):
+    with pytest.raises(ValueError, match="unknown layout 'cube-ish'.*latlong .*angular .*ball"):
         sh9.project(square, layout="cube-ish")
     with pytest.raises(ValueError, match=r"image is 7x5, which fits no layout.*layout="):
         sh9.project(np.ones((5, 7, 3), np.float32))

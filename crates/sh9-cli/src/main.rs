@@ -16,15 +16,16 @@ use clap::{Parser, Subcommand};
 const ABOUT: &str = "Nine spherical-harmonic lighting coefficients of HDR environment maps, irradiance maps, and renders lit by them (Ramamoorthi & Hanrahan, SIGGRAPH 2001).";
 
 const EXAMPLES: &str = "Examples:
-  sh9 coeffs                             # the nine RGB coefficients of the embedded map
-  sh9 coeffs grace_probe.hdr --json      # any layout: latlong, angular, ball, crosses, faces
-  sh9 coeffs --format threejs sky.hdr    # for THREE.LightProbe (also babylon, unity, glsl...)
-  sh9 irradiance grace_probe.hdr -o irr.exr     # irradiance map from the nine coefficients
-  sh9 compare grace_probe.hdr --figure cmp.png  # SH vs the exact integral: error and speed
-  sh9 render --env grace_probe.hdr -o out.png   # GPU render lit by the nine coefficients
-  sh9 fit --sphere ball.exr --json       # lighting from a picture of a diffuse ball
-  sh9 figures figs/                      # the paper's Figures 3-6
-  sh9 view grace_probe.hdr               # browser viewer on 127.0.0.1
+  sh9 coeffs                          # 9 RGB coefficients of the embedded map
+  sh9 coeffs --layout ball ball.hdr   # any layout: latlong, angular, ball, cube
+  sh9 coeffs --format threejs sky.hdr # for THREE.LightProbe (babylon, unity...)
+  sh9 eval sky.hdr --dir 0,1,0        # E(n) facing up, from a map or a JSON
+  sh9 irradiance grace_probe.hdr -o irr.exr      # irradiance map from the 9
+  sh9 compare grace_probe.hdr --figure cmp.png   # SH vs the exact integral
+  sh9 render --env grace_probe.hdr -o out.png    # GPU render lit by the 9
+  sh9 fit --sphere ball.exr --json    # lighting from a picture of a diffuse ball
+  sh9 figures figs/                   # the paper's Figures 3-6
+  sh9 view grace_probe.hdr            # browser viewer on 127.0.0.1
 
 Exit status: 0 success, 1 failed (bad or unreadable input, unwritable output), 2 usage error.";
 

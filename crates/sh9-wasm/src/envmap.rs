@@ -36,9 +36,7 @@ impl EnvMap {
         let mut warnings = loaded.warnings;
         pixel_policy(name, &mut image, opts.sanitize, &mut warnings)?;
         let kind = match &opts.layout {
-            Some(s) => LayoutKind::from_name(s).ok_or_else(|| {
-                format!("unknown layout '{s}' (expected latlong, angular, mirrorball, vcross, hcross or faces)")
-            })?,
+            Some(s) => s.parse::<LayoutKind>().map_err(|e| e.to_string())?,
             None => LayoutKind::detect(image.width, image.height, LayoutKind::Angular)
                 .map_err(|e| format!("{name}: {e}"))?,
         };

@@ -14,7 +14,7 @@ use std::time::Instant;
 
 const EXAMPLES: &str = "Examples:
   sh9 bench                                  # in-memory maps, 1 and 2 threads
-  sh9 bench --files ../shared/probes/polyhaven/*.hdr   # also end-to-end per file
+  sh9 bench --files ../shared/probes/polyhaven/*.hdr  # also end to end per file
   sh9 bench --repeats 21 --threads 1,2,4";
 
 #[derive(Args, Debug)]

@@ -21,7 +21,12 @@ use sh9::{ImageView, ShCoeffs};
 use std::hint::black_box;
 use std::time::Instant;
 
+const EXAMPLES: &str = "Examples:
+  cargo run --release -p sh9-cli -- bench-irradiance   # the docs' figures
+  sh9 bench-irradiance --quick                         # a smoke run";
+
 #[derive(ClapArgs, Debug)]
+#[command(before_help = EXAMPLES)]
 pub struct Args {
     /// Fewer repetitions and sizes (a smoke run, not for reporting).
     #[arg(long)]

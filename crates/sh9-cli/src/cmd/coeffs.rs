@@ -11,15 +11,16 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 const EXAMPLES: &str = "Examples:
-  sh9 coeffs                                  # the embedded default map (Poly Haven, CC0)
-  sh9 coeffs grace_probe.hdr                  # square image: Debevec angular probe
+  sh9 coeffs                            # the embedded map (Poly Haven, CC0)
+  sh9 coeffs grace_probe.hdr            # square image: Debevec angular probe
   sh9 coeffs --layout mirrorball ball.hdr
-  sh9 coeffs --json stpeters_cross.hdr        # JSON, schema sh9.coeffs/1
-  sh9 coeffs --frame threejs --json sky.exr   # coefficients in three.js's world frame
+  sh9 coeffs --json stpeters_cross.hdr  # JSON, schema sh9.coeffs/1
+  sh9 coeffs --frame threejs --json sky.exr     # in three.js's world frame
   sh9 coeffs --faces px.hdr nx.hdr py.hdr ny.hdr pz.hdr nz.hdr
-  sh9 coeffs --jsonl probes/ > all.jsonl      # every image under a directory, one line each
-  sh9 coeffs --format threejs sky.hdr         # for an engine (docs/conventions.md)
-  sh9 coeffs --rotate 90,0,0 --window auto sky.hdr   # yaw 90 degrees; mildest window with E(n) >= 0";
+  sh9 coeffs --jsonl probes/ > all.jsonl        # every image under a directory
+  sh9 coeffs --format threejs sky.hdr   # for an engine (docs/conventions.md)
+  # yaw 90 degrees, then the mildest window with E(n) >= 0:
+  sh9 coeffs --rotate 90,0,0 --window auto sky.hdr";
 
 #[derive(Args, Debug)]
 #[command(before_help = EXAMPLES)]

@@ -20,11 +20,11 @@ use std::time::Instant;
 pub const SCHEMA: &str = "sh9.compare/1";
 
 const EXAMPLES: &str = "Examples:
-  sh9 compare grace_probe.hdr                   # 64x32 latlong: error table and timings
-  sh9 compare stpeters_cross.hdr --size 64      # 128x64 output map
-  sh9 compare sky.hdr --json                    # schema sh9.compare/1 (docs/irradiance.md)
-  sh9 compare rnl_cross.hdr --figure rnl.png    # exact | SH | error image, with a colour bar
-  sh9 compare ../shared/probes/cube/pisa        # a directory of six faces px nx py ny pz nz";
+  sh9 compare grace_probe.hdr              # 64x32 latlong: errors and timings
+  sh9 compare stpeters_cross.hdr --size 64 # 128x64 output map
+  sh9 compare sky.hdr --json               # schema sh9.compare/1
+  sh9 compare rnl_cross.hdr --figure rnl.png   # exact | SH | error, colour bar
+  sh9 compare ../shared/probes/cube/pisa   # six faces px nx py ny pz nz";
 
 /// Default output size: a 64x32 latlong map (T = 2048).
 pub const DEFAULT_SIZE: usize = 32;

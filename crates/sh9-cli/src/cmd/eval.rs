@@ -10,11 +10,11 @@ use std::io::{BufRead, Write};
 use std::path::PathBuf;
 
 const EXAMPLES: &str = "Examples:
-  sh9 eval sky.json --dir 0,1,0                 # irradiance facing up (probe frame)
-  sh9 eval grace_probe.hdr --dir 0,1,0          # a map is projected first, as sh9 coeffs does
+  sh9 eval sky.json --dir 0,1,0           # irradiance facing up (probe frame)
+  sh9 eval grace_probe.hdr --dir 0,1,0    # a map: projected as sh9 coeffs does
   sh9 eval sky.json --dir 1,0,0 --dir 0,0,-1 --json
-  sh9 eval sky.json --frame threejs --dir 0,1,0 # the direction is in three.js's frame
-  printf '0 1 0\\n1 0 0\\n' | sh9 eval sky.json   # directions from stdin, one per line";
+  sh9 eval sky.json --frame threejs --dir 0,1,0   # in three.js's frame
+  printf '0 1 0\\n1 0 0\\n' | sh9 eval sky.json   # directions from stdin";
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Quantity {

@@ -15,9 +15,9 @@ use std::path::PathBuf;
 
 const EXAMPLES: &str = "Examples:
   sh9 coeffs --json sky.hdr > sky.json
-  sh9 export sky.json --format threejs         # SphericalHarmonics3.fromArray data
-  sh9 export sky.hdr --format babylon          # a map is projected first, as sh9 coeffs does
-  sh9 export sky.json --format glsl -o sh.glsl # irradiance(n) with the values baked in
+  sh9 export sky.json --format threejs     # SphericalHarmonics3.fromArray data
+  sh9 export sky.hdr --format babylon      # a map: projected as sh9 coeffs does
+  sh9 export sky.json --format glsl -o sh.glsl   # irradiance(n), values inline
   sh9 export sky.json --format filament --window auto
   sh9 export sky.json --format unity --rotate 90,0,0";
 

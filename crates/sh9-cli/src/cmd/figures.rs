@@ -11,7 +11,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 const EXAMPLES: &str = "Examples:
-  sh9 figures figs/                  # fig3_L00.png .. fig6_L22.png and figs/README.md
+  sh9 figures figs/        # fig3_L00.png .. fig6_L22.png and figs/README.md
   sh9 figures --size 1024 figs/";
 
 /// The four figures: number, coefficient, value.

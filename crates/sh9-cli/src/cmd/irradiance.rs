@@ -17,11 +17,15 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 const EXAMPLES: &str = "Examples:
-  sh9 irradiance probe.hdr -o irr.exr                  # latlong 256x128 irradiance E, from the 9 coefficients
+  # latlong 256x128 irradiance E, from the 9 coefficients:
+  sh9 irradiance probe.hdr -o irr.exr
   sh9 irradiance grace_probe.hdr -o irr.hdr --out-layout angular --size 256
-  sh9 irradiance sky.exr -o irr.png --quantity radiance  # E/pi, tone-mapped sRGB preview
-  sh9 irradiance stpeters_cross.hdr -o exact.exr --method brute --size 32   # exact hemispherical sum, O(T S)
-  sh9 irradiance --faces px.hdr nx.hdr py.hdr ny.hdr pz.hdr nz.hdr -o irr.pfm --out-layout faces";
+  # E/pi, as a tone-mapped sRGB preview:
+  sh9 irradiance sky.exr -o irr.png --quantity radiance
+  # the exact hemispherical sum, O(T S):
+  sh9 irradiance stpeters_cross.hdr -o exact.exr --method brute --size 32
+  sh9 irradiance --faces px.hdr nx.hdr py.hdr ny.hdr pz.hdr nz.hdr \\
+      -o irr.pfm --out-layout faces";
 
 /// Default characteristic size of the output map (latlong height, square
 /// side, cube face edge).
@@ -63,9 +67,8 @@ pub struct Args {
     #[arg(short = 'o', long, value_name = "OUT")]
     pub output: PathBuf,
 
-    /// Layout of the OUTPUT map: latlong, angular, mirrorball, vcross,
-    /// hcross, faces (six faces stacked px nx py ny pz nz in one image).
-    /// `--layout` is the input's.
+    /// Layout of the OUTPUT map, named as for --layout (which is the
+    /// input's); faces writes six faces stacked px nx py ny pz nz in one image.
     #[arg(long = "out-layout", value_name = "LAYOUT", default_value = "latlong", value_parser = parse_layout)]
     pub out_layout: LayoutKind,
 

@@ -15,14 +15,17 @@ use std::sync::Arc;
 
 const EXAMPLES: &str = "Examples:
   sh9 render --env grace_probe.hdr --mesh model.glb -o out.png
-  sh9 render --shape sphere -o sphere.png               # the embedded default map
+  sh9 render --shape sphere -o sphere.png        # the embedded default map
   sh9 render --coeffs c.json --shape spheres --background '#202020' -o row.png
   sh9 render --only --set L00=0.5 --set L20=-0.2 --shape sphere -o l20.png
-  sh9 render --env sky.exr --set L21=0.5,0.2,0.1 --mesh bunny.obj --yaw 30 --pitch 10 -o b.png
-  sh9 render --env probe.hdr --rotate-env 90,0,0 --mesh truck.glb --tonemap aces -o t.png
+  sh9 render --env sky.exr --set L21=0.5,0.2,0.1 --mesh bunny.obj \\
+      --yaw 30 --pitch 10 -o b.png
+  sh9 render --env probe.hdr --rotate-env 90,0,0 --mesh truck.glb \\
+      --tonemap aces -o t.png
   sh9 render --mesh spot.obj --texture spot.png --env probe.hdr -o spot.png
-  sh9 render --env probe.hdr --mesh m.glb --background transparent -o m.exr   # linear float
-  sh9 render --adapter list                             # GPUs (and Mesa lavapipe/llvmpipe)
+  # linear float, transparent background:
+  sh9 render --env probe.hdr --mesh m.glb --background transparent -o m.exr
+  sh9 render --adapter list     # GPUs (and Mesa lavapipe/llvmpipe)
 
 Lighting: coefficients of --env (projected), of --coeffs (a `sh9 coeffs --json`
 file), or zero with --only; --set changes single coefficients on top, then

@@ -26,7 +26,7 @@ mod assets {
 
 const EXAMPLES: &str = "Examples:
   sh9 view                          # the viewer with the embedded default map
-  sh9 view probe.hdr --open         # open it in the browser with probe.hdr loaded
+  sh9 view probe.hdr --open         # open the browser with probe.hdr loaded
   sh9 view --port 8099 sky.exr      # a fixed port (default: a free one)";
 
 #[derive(Args, Debug)]

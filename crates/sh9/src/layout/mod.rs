@@ -11,11 +11,13 @@ mod cube;
 mod disc;
 pub mod latlong;
 mod mirrorball;
+mod names;
 
 pub use angular::Angular;
 pub use cube::{CubeArrangement, CubeFace, CubeLayout};
 pub use latlong::LatLong;
 pub use mirrorball::MirrorBall;
+pub use names::{UnknownLayout, LAYOUT_NAMES};
 
 use crate::image::ImageView;
 
@@ -47,7 +49,8 @@ impl LayoutKind {
         LayoutKind::Faces,
     ];
 
-    /// The name used on the command line and in JSON.
+    /// The canonical name, written in JSON and messages; the aliases the
+    /// parsers also take are in [`LAYOUT_NAMES`].
     pub fn name(self) -> &'static str {
         match self {
             LayoutKind::LatLong => "latlong",
@@ -56,18 +59,6 @@ impl LayoutKind {
             LayoutKind::VCross => "vcross",
             LayoutKind::HCross => "hcross",
             LayoutKind::Faces => "faces",
-        }
-    }
-
-    pub fn from_name(s: &str) -> Option<Self> {
-        match s.to_ascii_lowercase().as_str() {
-            "latlong" | "equirect" | "equirectangular" => Some(LayoutKind::LatLong),
-            "angular" | "probe" | "lightprobe" => Some(LayoutKind::Angular),
-            "mirrorball" | "sphere" | "spheremap" | "mirror-ball" => Some(LayoutKind::MirrorBall),
-            "vcross" | "vertical-cross" => Some(LayoutKind::VCross),
-            "hcross" | "horizontal-cross" => Some(LayoutKind::HCross),
-            "faces" | "cube" | "cubemap" => Some(LayoutKind::Faces),
-            _ => None,
         }
     }
 
