@@ -23,7 +23,7 @@ const EXAMPLES: &str = "Examples:
   sh9 irradiance grace_probe.hdr -o irr.exr      # irradiance map from the 9
   sh9 compare grace_probe.hdr --figure cmp.png   # SH vs the exact integral
   sh9 render --env grace_probe.hdr -o out.png    # GPU render lit by the 9
-  sh9 fit --sphere ball.exr --json    # lighting from a picture of a diffuse ball
+  sh9 fit --sphere ball.exr --json    # lighting from a photo of a diffuse ball
   sh9 figures figs/                   # the paper's Figures 3-6
   sh9 view grace_probe.hdr            # browser viewer on 127.0.0.1
 

@@ -15,12 +15,14 @@ use sh9_io::{Format, Image};
 use std::path::{Path, PathBuf};
 
 const EXAMPLES: &str = "Examples:
-  sh9 fit --sphere ball.exr                        # ball on black: circle found, orthographic
-  sh9 fit --sphere plate.exr --circle 812,430,64 --fov 35 --albedo 0.18,0.18,0.18
-  sh9 fit --sphere ball.png --robust --json        # 8-bit sRGB: linearised, 255 = clipped
-  sh9 fit --radiance beauty.exr --normals n.exr --mask m.png --normals-space world
-  sh9 fit --sphere ball.exr --format threejs       # straight to an engine
-  sh9 fit --sphere ball.exr --figure fit.png       # input | re-rendered | error
+  sh9 fit --sphere ball.exr        # ball on black: circle found, orthographic
+  sh9 fit --sphere plate.exr --circle 812,430,64 --fov 35 \\
+      --albedo 0.18,0.18,0.18
+  sh9 fit --sphere ball.png --robust --json   # 8-bit sRGB: 255 = clipped
+  sh9 fit --radiance beauty.exr --normals n.exr --mask m.png \\
+      --normals-space world
+  sh9 fit --sphere ball.exr --format threejs  # straight to an engine
+  sh9 fit --sphere ball.exr --figure fit.png  # input | re-rendered | error
 
 Frame: the coefficients are in the camera frame for --sphere (x right, y up,
 +z towards the camera = sh9's probe frame for `sh9 render`'s default camera)
