@@ -203,12 +203,86 @@ fn flag_of(e: &core::FitError, msg: &str) -> String {
     format!("{flag}: {reason}")
 }
 
-pub fn run(a: FitArgs) -> Result<()> {
-    let opts = options(&a)?;
-    let form = match (a.json, a.format) {
-        (true, _) => OutForm::Json,
-        (false, f) => f.unwrap_or(OutForm::Table),
+/// A parameter error of the core becomes a usage error naming the flag;
+/// anything else is about the input file.
+fn classify(name: &str, e: core::FitError) -> CliError {
+    match e {
+        core::FitError::BadParameter { .. } => {
+            CliError::usage(format!("--{}", flag_of(&e, &e.to_string())))
+        }
+        e => CliError::runtime(format!("{name}: {e}")),
+    }
+}
+
+/// The samples of `--sphere`: circle (given, from the mask, or from the
+/// non-black pixels), camera, rim.
+fn sphere_set(
+    a: &FitArgs,
+    name: &str,
+    img: &Image,
+    mask: Option<&[bool]>,
+    policy: &PixelPolicy,
+) -> Result<(core::SampleSet, Source)> {
+    let circle = match &a.circle {
+        Some(s) => {
+            let [cx, cy, r] = numbers::<3>("circle", s)?;
+            Circle { cx, cy, r }
+        }
+        None => mask
+            .and_then(|m| core::circle_from_mask(m, img.width))
+            .or_else(|| core::circle_from_image(&view(img), policy.black))
+            .ok_or_else(|| {
+                CliError::runtime(format!(
+                    "{name}: no ball found (no pixel above the black level); give --circle X,Y,R"
+                ))
+            })?,
     };
+    let camera = match a.fov {
+        Some(f) => SphereCamera::Perspective { fov_y_deg: f },
+        None => SphereCamera::Orthographic,
+    };
+    let geom = core::SphereGeometry::new(circle, camera, img.width, img.height)
+        .map_err(|e| classify(name, e))?;
+    let set = core::sphere_samples(&view(img), &geom, mask, a.rim, policy)
+        .map_err(|e| classify(name, e))?;
+    let source = Source::Sphere {
+        circle,
+        camera,
+        rim: a.rim,
+    };
+    Ok((set, source))
+}
+
+/// The samples of `--radiance --normals`; errors about the normals name
+/// the normal image.
+fn buffer_set(
+    a: &FitArgs,
+    name: &str,
+    img: &Image,
+    mask: Option<&[bool]>,
+    policy: &PixelPolicy,
+    warnings: &mut Vec<String>,
+) -> Result<(core::SampleSet, Source)> {
+    let np = a
+        .normals
+        .as_ref()
+        .expect("clap requires --normals with --radiance");
+    let (normals, _) = load(np, warnings)?;
+    let nname = np.display().to_string();
+    let set =
+        core::buffer_samples(&view(img), &view(&normals), mask, policy).map_err(|e| match e {
+            core::FitError::NonUnitNormals { .. } | core::FitError::SizeMismatch { .. } => {
+                classify(&nname, e)
+            }
+            e => classify(name, e),
+        })?;
+    let source = Source::Buffer {
+        space: a.normals_space.clone(),
+    };
+    Ok((set, source))
+}
+
+fn check_figure(a: &FitArgs) -> Result<()> {
     if let Some(f) = &a.figure {
         if sh9_io::output_format(f)? != Format::Png {
             return Err(CliError::usage(format!(
@@ -218,18 +292,22 @@ pub fn run(a: FitArgs) -> Result<()> {
         }
         sh9_io::check_writable(f)?;
     }
-    let mut warnings = Vec::new();
-    let (name, img, format) = match (&a.sphere, &a.radiance) {
-        (Some(p), _) | (None, Some(p)) => {
-            let (img, f) = load(p, &mut warnings)?;
-            (p.display().to_string(), img, f)
-        }
-        (None, None) => {
-            return Err(CliError::usage(
-                "give --sphere IMAGE or --radiance IMAGE --normals IMAGE",
-            ))
-        }
+    Ok(())
+}
+
+pub fn run(a: FitArgs) -> Result<()> {
+    let opts = options(&a)?;
+    let form = match (a.json, a.format) {
+        (true, _) => OutForm::Json,
+        (false, f) => f.unwrap_or(OutForm::Table),
     };
+    check_figure(&a)?;
+    let mut warnings = Vec::new();
+    let path = a.sphere.as_ref().or(a.radiance.as_ref()).ok_or_else(|| {
+        CliError::usage("give --sphere IMAGE or --radiance IMAGE --normals IMAGE")
+    })?;
+    let name = path.display().to_string();
+    let (img, format) = load(path, &mut warnings)?;
     let ldr = matches!(format, Format::Png | Format::Jpeg);
     if ldr {
         warnings.push(format!(
@@ -244,67 +322,12 @@ pub fn run(a: FitArgs) -> Result<()> {
         Some(p) => Some(load_mask(p, img.width, img.height, &mut warnings)?),
         None => None,
     };
-    let at = |e: core::FitError| CliError::runtime(format!("{name}: {e}"));
     let (set, source) = if a.sphere.is_some() {
-        let circle = match &a.circle {
-            Some(s) => {
-                let [cx, cy, r] = numbers::<3>("circle", s)?;
-                Circle { cx, cy, r }
-            }
-            None => mask
-                .as_deref()
-                .and_then(|m| core::circle_from_mask(m, img.width))
-                .or_else(|| core::circle_from_image(&view(&img), policy.black))
-                .ok_or_else(|| CliError::runtime(format!("{name}: no ball found (no pixel above the black level); give --circle X,Y,R")))?,
-        };
-        let camera = match a.fov {
-            Some(f) => SphereCamera::Perspective { fov_y_deg: f },
-            None => SphereCamera::Orthographic,
-        };
-        let geom = core::SphereGeometry::new(circle, camera, img.width, img.height).map_err(
-            |e| match e {
-                core::FitError::BadParameter { .. } => {
-                    CliError::usage(format!("--{}", flag_of(&e, &e.to_string())))
-                }
-                e => at(e),
-            },
-        )?;
-        let set = core::sphere_samples(&view(&img), &geom, mask.as_deref(), a.rim, &policy)
-            .map_err(|e| match e {
-                core::FitError::BadParameter { .. } => {
-                    CliError::usage(format!("--{}", flag_of(&e, &e.to_string())))
-                }
-                e => at(e),
-            })?;
-        (
-            set,
-            Source::Sphere {
-                circle,
-                camera,
-                rim: a.rim,
-            },
-        )
+        sphere_set(&a, &name, &img, mask.as_deref(), &policy)?
     } else {
-        let np = a
-            .normals
-            .as_ref()
-            .expect("clap requires --normals with --radiance");
-        let (normals, _) = load(np, &mut warnings)?;
-        let nname = np.display().to_string();
-        let set = core::buffer_samples(&view(&img), &view(&normals), mask.as_deref(), &policy)
-            .map_err(|e| match e {
-                core::FitError::NonUnitNormals { .. } => CliError::runtime(format!("{nname}: {e}")),
-                core::FitError::SizeMismatch { .. } => CliError::runtime(format!("{nname}: {e}")),
-                e => at(e),
-            })?;
-        (
-            set,
-            Source::Buffer {
-                space: a.normals_space.clone(),
-            },
-        )
+        buffer_set(&a, &name, &img, mask.as_deref(), &policy, &mut warnings)?
     };
-    let fit = core::fit(&set.samples, &opts).map_err(at)?;
+    let fit = core::fit(&set.samples, &opts).map_err(|e| classify(&name, e))?;
     for w in &warnings {
         eprintln!("warning: {w}");
     }
