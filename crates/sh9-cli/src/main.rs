@@ -72,6 +72,10 @@ enum Command {
 }
 
 fn main() {
+    // Before any thread exists: keeps the graphics stack's window-system
+    // probing quiet on headless machines (sh9_render::headless).
+    #[cfg(feature = "gpu")]
+    sh9_render::prepare_headless_env();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Coeffs(a) => cmd::coeffs::run(a),
