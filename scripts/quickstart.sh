@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 say() { printf '== sh9 quick start [%dm%02ds]: %s\n' $((SECONDS / 60)) $((SECONDS % 60)) "$*" >&2; }
-say "the first build takes minutes (on 2 cores: the coefficients after about 2 minutes when quiet, the full binary after about 6 more; longer on a busy machine). cargo shows its progress below."
+say "the first build takes minutes: the coefficients come after the light build, then the full binary (GPU renderer) builds for several more minutes; on 2 busy cores each step can take half an hour. cargo shows its progress below."
 say "step 1/3: the Rust toolchain"
 bash scripts/setup.d/00-rust.sh
 . "$HOME/.cargo/env" 2>/dev/null || true
