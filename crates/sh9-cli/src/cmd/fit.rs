@@ -182,33 +182,25 @@ fn options(a: &FitArgs) -> Result<FitOptions> {
         tikhonov,
         ..Default::default()
     };
-    o.validate()
-        .map_err(|e| CliError::usage(format!("--{}", flag_of(&e, &e.to_string()))))?;
+    o.validate().map_err(|e| classify("", e))?;
     Ok(o)
 }
 
-/// The flag a parameter error is about, with the core's wording after it.
-fn flag_of(e: &core::FitError, msg: &str) -> String {
-    let flag = match e {
-        core::FitError::BadParameter { name: "albedo", .. } => "albedo",
-        core::FitError::BadParameter {
-            name: "robust k", ..
-        } => "robust-k",
-        core::FitError::BadParameter { name: "lambda", .. } => "regularize",
-        core::FitError::BadParameter { name: "fov", .. } => "fov",
-        core::FitError::BadParameter { name: "rim", .. } => "rim",
-        _ => "circle",
-    };
-    let reason = msg.split_once(": ").map_or(msg, |(_, r)| r);
-    format!("{flag}: {reason}")
+/// The CLI flag of a core parameter name.
+fn flag_of(name: &str) -> &str {
+    match name {
+        "robust k" => "robust-k",
+        "lambda" => "regularize",
+        other => other,
+    }
 }
 
 /// A parameter error of the core becomes a usage error naming the flag;
 /// anything else is about the input file.
 fn classify(name: &str, e: core::FitError) -> CliError {
     match e {
-        core::FitError::BadParameter { .. } => {
-            CliError::usage(format!("--{}", flag_of(&e, &e.to_string())))
+        core::FitError::BadParameter { name: p, reason } => {
+            CliError::usage(format!("--{}: {reason}", flag_of(p)))
         }
         e => CliError::runtime(format!("{name}: {e}")),
     }
