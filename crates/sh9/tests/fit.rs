@@ -464,3 +464,32 @@ fn normal_buffer_of_the_ball_gives_the_same_fit() {
         f.coeffs.rel_l2(&grace())
     );
 }
+
+#[test]
+fn a_plane_does_not_determine_the_coefficients() {
+    // Every normal the same (a flat wall): only one combination is seen,
+    // the fit refuses rather than inventing eight numbers...
+    let s: Vec<Sample> = (0..100)
+        .map(|k| Sample {
+            normal: [0.0, 0.0, 1.0],
+            radiance: [0.5; 3],
+            weight: 1e-3,
+            pixel: k,
+        })
+        .collect();
+    let e = fit::fit(&s, &known_white()).unwrap_err();
+    assert!(matches!(e, FitError::IllConditioned { .. }), "{e}");
+    // ... unless regularised toward a prior, which then fills in the rest.
+    let opts = FitOptions {
+        tikhonov: Some(Tikhonov {
+            lambda: 1e-3,
+            prior: ShCoeffs::zero(),
+        }),
+        ..known_white()
+    };
+    let f = fit::fit(&s, &opts).unwrap();
+    let e = irradiance(&f.coeffs, [0.0, 0.0, 1.0]);
+    // The one thing seen, E(+z) = pi B, is reproduced to 1% (the
+    // regularisation's small bias).
+    assert!((e[0] / (PI * 0.5) - 1.0).abs() < 1e-2, "{e:?}");
+}
