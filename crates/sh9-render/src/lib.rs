@@ -28,6 +28,7 @@
 
 pub mod background;
 pub mod camera;
+pub mod dynamic;
 pub mod caption;
 pub mod cpu_ref;
 pub mod error;
@@ -39,6 +40,7 @@ pub mod mesh;
 pub mod obj;
 pub mod output;
 pub mod pipeline;
+pub mod project;
 pub mod render;
 pub mod scene;
 pub mod shapes;

@@ -20,7 +20,8 @@ const EXAMPLES: &str = "Examples:
   sh9 coeffs --jsonl probes/ > all.jsonl        # every image under a directory
   sh9 coeffs --format threejs sky.hdr   # for an engine (docs/conventions.md)
   # yaw 90 degrees, then the mildest window with E(n) >= 0:
-  sh9 coeffs --rotate 90,0,0 --window auto sky.hdr";
+  sh9 coeffs --rotate 90,0,0 --window auto sky.hdr
+  sh9 coeffs --gpu --json sky.hdr       # on the GPU; \"gpu\" names the adapter";
 
 #[derive(Args, Debug)]
 #[command(before_help = EXAMPLES)]
@@ -56,6 +57,18 @@ pub struct CoeffsArgs {
     /// and stderr is a terminal).
     #[arg(long)]
     pub progress: bool,
+
+    /// Project on the GPU (the WGSL compute shader of sh9-render: f32 sums
+    /// in a fixed order, equal to the CPU within 1e-5 relative L2) instead
+    /// of the CPU. Latlong and cube maps (faces, crosses). The JSON gains a
+    /// "gpu" field naming the adapter.
+    #[arg(long)]
+    pub gpu: bool,
+
+    /// With --gpu: the adapter, an index or a name substring (see `sh9
+    /// render --adapter list`). Default: the best one.
+    #[arg(long, value_name = "ADAPTER", requires = "gpu")]
+    pub adapter: Option<String>,
 }
 
 pub fn parse_frame(s: &str) -> std::result::Result<Frame, String> {
@@ -72,12 +85,22 @@ pub struct CoeffsResult {
     pub exposure: f64,
     /// Rotation/window applied and the exact min of E (cmd::export).
     pub shaping: crate::cmd::export::Shaping,
+    /// With `--gpu`: the adapter that projected it (the JSON `"gpu"` field).
+    pub gpu: Option<Value>,
 }
 
-/// Projects one loaded map.
-pub fn compute(input: EnvInput, frame: Frame, exposure: f64) -> Result<CoeffsResult> {
-    let p = sh9::projection::project_detailed(&input.view(), &input.layout)
-        .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
+/// Projects one loaded map, on the GPU when `gpu` is given.
+pub fn compute(
+    input: EnvInput,
+    frame: Frame,
+    exposure: f64,
+    gpu: Option<&crate::cmd::coeffs_gpu::GpuContext>,
+) -> Result<CoeffsResult> {
+    let p = match gpu {
+        Some(g) => g.project(&input)?,
+        None => sh9::projection::project_detailed(&input.view(), &input.layout)
+            .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?,
+    };
     let coeffs = sh9::frame::convert(&p.coeffs, Frame::Probe, frame);
     Ok(CoeffsResult {
         input,
@@ -86,6 +109,7 @@ pub fn compute(input: EnvInput, frame: Frame, exposure: f64) -> Result<CoeffsRes
         solid_angle_sum: p.solid_angle_sum,
         exposure,
         shaping: Default::default(),
+        gpu: gpu.map(|g| g.json_field()),
     })
 }
 
@@ -105,6 +129,9 @@ pub fn document(r: &CoeffsResult) -> Map<String, Value> {
         output::matrices_json(&r.coeffs),
     );
     m.insert("warnings".into(), json!(r.input.warnings));
+    if let Some(g) = &r.gpu {
+        m.insert("gpu".into(), g.clone());
+    }
     crate::cmd::export::extend_document(&mut m, &r.shaping);
     m
 }
@@ -130,6 +157,9 @@ pub fn table(r: &CoeffsResult) -> String {
         r.solid_angle_sum,
         4.0 * std::f64::consts::PI
     );
+    if let Some(a) = r.gpu.as_ref().and_then(|g| g["adapter"].as_str()) {
+        let _ = write!(s, "\nprojected on the GPU: {a}");
+    }
     let extra = crate::cmd::export::table_lines(&r.shaping);
     if !extra.is_empty() {
         let _ = write!(s, "\n{}", extra.trim_end());
@@ -174,12 +204,17 @@ pub fn run(args: CoeffsArgs) -> Result<()> {
     }
     let show =
         args.progress || (inputs.len() > 1 && std::io::IsTerminal::is_terminal(&std::io::stderr()));
+    let gpu = if args.gpu {
+        Some(crate::cmd::coeffs_gpu::GpuContext::open(args.adapter.as_deref())?)
+    } else {
+        None
+    };
     let bar = crate::progress::bar(inputs.len() as u64, "projecting", show);
     let results: Vec<Result<CoeffsResult>> = inputs
         .par_iter()
         .map(|p| {
             let r = load_env(p.as_deref(), &args.env)
-                .and_then(|i| compute(i, args.frame, args.env.exposure))
+                .and_then(|i| compute(i, args.frame, args.env.exposure, gpu.as_ref()))
                 .and_then(|r| crate::cmd::export::shape_result(r, &args.shape));
             bar.inc(1);
             r

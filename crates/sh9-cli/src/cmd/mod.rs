@@ -2,6 +2,7 @@
 pub mod bench;
 pub mod bench_irr;
 pub mod coeffs;
+pub mod coeffs_gpu;
 pub mod compare;
 pub mod eval;
 pub mod export;

@@ -15,7 +15,7 @@
 
 mod compute;
 mod draw;
-mod readback;
+pub(crate) mod readback;
 mod settings;
 mod target;
 mod upload;

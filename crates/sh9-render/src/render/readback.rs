@@ -121,7 +121,7 @@ fn unpack(target: &Target, bytes: &[u8]) -> ImageData {
 }
 
 /// Maps a buffer for reading, waits, copies it out and unmaps.
-pub(super) fn map_read(gpu: &Gpu, buf: &wgpu::Buffer) -> Result<Vec<u8>, RenderError> {
+pub(crate) fn map_read(gpu: &Gpu, buf: &wgpu::Buffer) -> Result<Vec<u8>, RenderError> {
     let (tx, rx) = std::sync::mpsc::channel();
     buf.slice(..).map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);

@@ -67,3 +67,37 @@ pub fn fibonacci(n: usize) -> Vec<[f64; 3]> {
         })
         .collect()
 }
+
+/// The best adapter's device, or `None` (skipped, reason printed) when there
+/// is none; with `SH9_REQUIRE_GPU=1` a missing adapter fails the test.
+pub fn gpu() -> Option<Gpu> {
+    match Gpu::new(&GpuOptions::default()) {
+        Ok(g) => {
+            eprintln!("adapter: {}", g.info);
+            Some(g)
+        }
+        Err(e) => {
+            if std::env::var("SH9_REQUIRE_GPU").is_ok_and(|v| v == "1") {
+                panic!("SH9_REQUIRE_GPU=1 but no GPU adapter: {e}");
+            }
+            eprintln!("SKIPPED (no GPU adapter): {e}");
+            None
+        }
+    }
+}
+
+pub fn probe_path(rel: &str) -> std::path::PathBuf {
+    std::path::PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/probes/"
+    ))
+    .join(rel)
+}
+
+/// Relative L2 distance `|a - b| / |b|` over all 27 numbers.
+pub fn rel_l2(a: &sh9::ShCoeffs, b: &sh9::ShCoeffs) -> f64 {
+    let (fa, fb) = (a.to_flat(), b.to_flat());
+    let num: f64 = fa.iter().zip(&fb).map(|(x, y)| (x - y).powi(2)).sum();
+    let den: f64 = fb.iter().map(|y| y * y).sum();
+    (num / den).sqrt()
+}
