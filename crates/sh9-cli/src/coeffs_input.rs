@@ -100,7 +100,7 @@ pub fn load_coeffs(path: Option<&Path>, env: &EnvArgs) -> Result<CoeffsInput> {
         }
     }
     let input = load_env(path, env)?;
-    let r = crate::cmd::coeffs::compute(input, Frame::Probe, env.exposure)?;
+    let r = crate::cmd::coeffs::compute(input, Frame::Probe, env.exposure, None)?;
     Ok(CoeffsInput {
         name: r.input.name,
         coeffs: r.coeffs,

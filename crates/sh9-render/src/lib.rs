@@ -28,9 +28,9 @@
 
 pub mod background;
 pub mod camera;
-pub mod dynamic;
 pub mod caption;
 pub mod cpu_ref;
+pub mod dynamic;
 pub mod error;
 pub mod gltf;
 pub mod gpu;

@@ -51,11 +51,18 @@ fn check(g: &Ctx, name: &str, w: usize, h: usize, data: &[f32], kind: LayoutKind
         // The solid angles are the core's: they sum to 4 pi (f32 sums of
         // ~1e6 positive terms: relative error well under 1e-6).
         let sa = got.solid_angle_sum;
-        assert!((sa / (4.0 * std::f64::consts::PI) - 1.0).abs() < 1e-6, "{name}: {sa}");
+        assert!(
+            (sa / (4.0 * std::f64::consts::PI) - 1.0).abs() < 1e-6,
+            "{name}: {sa}"
+        );
         // The matrices are RH2001 eq. 12 of the same coefficients (f32
         // products of f32 sums: 1e-6 of the largest coefficient).
         let m = sh9::irradiance::matrices(&got.coeffs);
-        let scale = got.coeffs.to_flat().iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let scale = got
+            .coeffs
+            .to_flat()
+            .iter()
+            .fold(0.0f64, |a, v| a.max(v.abs()));
         for ch in 0..3 {
             for r in 0..4 {
                 for c in 0..4 {
@@ -115,8 +122,22 @@ fn disc(d: [f64; 3]) -> [f32; 3] {
 #[test]
 fn constant_map_latlong_and_cube() {
     let Some(gpu) = ctx() else { return };
-    check(&gpu, "constant latlong", 64, 32, &latlong_of(64, 32, |_| [1.0, 2.0, 3.0]), LayoutKind::LatLong);
-    check(&gpu, "constant cube", 16, 96, &cube_of(16, |_| [1.0, 2.0, 3.0]), LayoutKind::Faces);
+    check(
+        &gpu,
+        "constant latlong",
+        64,
+        32,
+        &latlong_of(64, 32, |_| [1.0, 2.0, 3.0]),
+        LayoutKind::LatLong,
+    );
+    check(
+        &gpu,
+        "constant cube",
+        16,
+        96,
+        &cube_of(16, |_| [1.0, 2.0, 3.0]),
+        LayoutKind::Faces,
+    );
 }
 
 #[test]
@@ -124,24 +145,66 @@ fn each_basis_function_latlong_and_cube() {
     let Some(gpu) = ctx() else { return };
     for k in 0..9 {
         let n = sh9::basis::NAMES[k];
-        check(&gpu, &format!("Y {n} latlong"), 64, 32, &latlong_of(64, 32, basis_fn(k)), LayoutKind::LatLong);
-        check(&gpu, &format!("Y {n} cube"), 16, 96, &cube_of(16, basis_fn(k)), LayoutKind::Faces);
+        check(
+            &gpu,
+            &format!("Y {n} latlong"),
+            64,
+            32,
+            &latlong_of(64, 32, basis_fn(k)),
+            LayoutKind::LatLong,
+        );
+        check(
+            &gpu,
+            &format!("Y {n} cube"),
+            16,
+            96,
+            &cube_of(16, basis_fn(k)),
+            LayoutKind::Faces,
+        );
     }
 }
 
 #[test]
 fn small_bright_disc_latlong_and_cube() {
     let Some(gpu) = ctx() else { return };
-    check(&gpu, "disc latlong", 256, 128, &latlong_of(256, 128, disc), LayoutKind::LatLong);
-    check(&gpu, "disc cube", 64, 384, &cube_of(64, disc), LayoutKind::Faces);
+    check(
+        &gpu,
+        "disc latlong",
+        256,
+        128,
+        &latlong_of(256, 128, disc),
+        LayoutKind::LatLong,
+    );
+    check(
+        &gpu,
+        "disc cube",
+        64,
+        384,
+        &cube_of(64, disc),
+        LayoutKind::Faces,
+    );
 }
 
 #[test]
 fn odd_sizes_cover_partial_workgroups() {
     // 2:1 with a count that is not a multiple of 256, and a face edge of 7.
     let Some(gpu) = ctx() else { return };
-    check(&gpu, "disc latlong 46x23", 46, 23, &latlong_of(46, 23, disc), LayoutKind::LatLong);
-    check(&gpu, "disc cube 7", 7, 42, &cube_of(7, disc), LayoutKind::Faces);
+    check(
+        &gpu,
+        "disc latlong 46x23",
+        46,
+        23,
+        &latlong_of(46, 23, disc),
+        LayoutKind::LatLong,
+    );
+    check(
+        &gpu,
+        "disc cube 7",
+        7,
+        42,
+        &cube_of(7, disc),
+        LayoutKind::Faces,
+    );
 }
 
 #[test]
@@ -150,7 +213,14 @@ fn shared_latlong_probe() {
     let img = sh9_io::load(&common::probe_path("latlong/grace_latlong_512x256.hdr"))
         .unwrap()
         .image;
-    check(&gpu, "grace latlong", img.width, img.height, &img.data, LayoutKind::LatLong);
+    check(
+        &gpu,
+        "grace latlong",
+        img.width,
+        img.height,
+        &img.data,
+        LayoutKind::LatLong,
+    );
 }
 
 #[test]
@@ -159,7 +229,14 @@ fn shared_cube_faces_probe() {
     let dir = common::probe_path("cube/pisa");
     let paths = sh9_io::find_cube_faces(&dir).unwrap();
     let (img, _) = sh9_io::load_cube_faces(&paths).unwrap();
-    check(&gpu, "pisa faces", img.width, img.height, &img.data, LayoutKind::Faces);
+    check(
+        &gpu,
+        "pisa faces",
+        img.width,
+        img.height,
+        &img.data,
+        LayoutKind::Faces,
+    );
 }
 
 #[test]
@@ -170,7 +247,14 @@ fn shared_vertical_cross_probe() {
     let img = sh9_io::load(&common::probe_path("cross/grace_cross.hdr"))
         .unwrap()
         .image;
-    check(&gpu, "grace vcross", img.width, img.height, &img.data, LayoutKind::VCross);
+    check(
+        &gpu,
+        "grace vcross",
+        img.width,
+        img.height,
+        &img.data,
+        LayoutKind::VCross,
+    );
 }
 
 #[test]

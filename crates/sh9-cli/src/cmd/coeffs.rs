@@ -205,7 +205,9 @@ pub fn run(args: CoeffsArgs) -> Result<()> {
     let show =
         args.progress || (inputs.len() > 1 && std::io::IsTerminal::is_terminal(&std::io::stderr()));
     let gpu = if args.gpu {
-        Some(crate::cmd::coeffs_gpu::GpuContext::open(args.adapter.as_deref())?)
+        Some(crate::cmd::coeffs_gpu::GpuContext::open(
+            args.adapter.as_deref(),
+        )?)
     } else {
         None
     };

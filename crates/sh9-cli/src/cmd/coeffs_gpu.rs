@@ -42,14 +42,18 @@ impl GpuContext {
             .map_err(|_| CliError::runtime("--gpu: an earlier input's GPU work panicked"))?;
         let p = self
             .projector
-            .project_image(&self.gpu, &input.view(), &input.layout, EnvFormat::Rgba32Float)
+            .project_image(
+                &self.gpu,
+                &input.view(),
+                &input.layout,
+                EnvFormat::Rgba32Float,
+            )
             .map_err(fail)?;
         Ok(sh9::projection::Projection {
             coeffs: p.coeffs,
             solid_angle_sum: p.solid_angle_sum,
         })
     }
-}
 
     /// The `"gpu"` field of the JSON document.
     pub fn json_field(&self) -> serde_json::Value {

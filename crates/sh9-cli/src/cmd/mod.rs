@@ -2,6 +2,10 @@
 pub mod bench;
 pub mod bench_irr;
 pub mod coeffs;
+#[cfg(feature = "gpu")]
+pub mod coeffs_gpu;
+#[cfg(not(feature = "gpu"))]
+#[path = "coeffs_gpu_stub.rs"]
 pub mod coeffs_gpu;
 pub mod compare;
 pub mod eval;

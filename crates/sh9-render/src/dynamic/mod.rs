@@ -97,8 +97,10 @@ impl DynamicLighting {
         projector: &GpuProjector,
         img: &sh9::ImageView,
     ) -> Result<DynamicLighting, RenderError> {
-        let layout = sh9::EnvLayout::new(sh9::LayoutKind::LatLong, img.width, img.height)
-            .map_err(|e| RenderError::Invalid(format!("dynamic lighting needs a latlong map: {e}")))?;
+        let layout =
+            sh9::EnvLayout::new(sh9::LayoutKind::LatLong, img.width, img.height).map_err(|e| {
+                RenderError::Invalid(format!("dynamic lighting needs a latlong map: {e}"))
+            })?;
         let source = GpuEnvMap::upload(gpu, img, &layout, EnvFormat::Rgba32Float)?;
         let shape = EnvShape::LatLong {
             width: img.width as u32,
@@ -107,85 +109,86 @@ impl DynamicLighting {
         let frame_env = GpuEnvMap::new(gpu, shape, EnvFormat::Rgba32Float)?;
         let plan = ProjectionPlan::new(gpu, projector, &frame_env)?;
         let device = &gpu.device;
-        let (pipeline, params, bind_group) = checked(device, "building the dynamic environment", || {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("env_dynamic.wgsl"),
-                source: wgpu::ShaderSource::Wgsl(ENV_SHADER.into()),
-            });
-            let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("env_dynamic"),
-                entries: &[
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 0,
-                        visibility: wgpu::ShaderStages::COMPUTE,
-                        ty: wgpu::BindingType::Buffer {
-                            ty: wgpu::BufferBindingType::Uniform,
-                            has_dynamic_offset: false,
-                            min_binding_size: None,
+        let (pipeline, params, bind_group) =
+            checked(device, "building the dynamic environment", || {
+                let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some("env_dynamic.wgsl"),
+                    source: wgpu::ShaderSource::Wgsl(ENV_SHADER.into()),
+                });
+                let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some("env_dynamic"),
+                    entries: &[
+                        wgpu::BindGroupLayoutEntry {
+                            binding: 0,
+                            visibility: wgpu::ShaderStages::COMPUTE,
+                            ty: wgpu::BindingType::Buffer {
+                                ty: wgpu::BufferBindingType::Uniform,
+                                has_dynamic_offset: false,
+                                min_binding_size: None,
+                            },
+                            count: None,
                         },
-                        count: None,
-                    },
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 1,
-                        visibility: wgpu::ShaderStages::COMPUTE,
-                        ty: wgpu::BindingType::Texture {
-                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                            view_dimension: wgpu::TextureViewDimension::D2,
-                            multisampled: false,
+                        wgpu::BindGroupLayoutEntry {
+                            binding: 1,
+                            visibility: wgpu::ShaderStages::COMPUTE,
+                            ty: wgpu::BindingType::Texture {
+                                sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                                view_dimension: wgpu::TextureViewDimension::D2,
+                                multisampled: false,
+                            },
+                            count: None,
                         },
-                        count: None,
-                    },
-                    wgpu::BindGroupLayoutEntry {
-                        binding: 2,
-                        visibility: wgpu::ShaderStages::COMPUTE,
-                        ty: wgpu::BindingType::StorageTexture {
-                            access: wgpu::StorageTextureAccess::WriteOnly,
-                            format: wgpu::TextureFormat::Rgba32Float,
-                            view_dimension: wgpu::TextureViewDimension::D2,
+                        wgpu::BindGroupLayoutEntry {
+                            binding: 2,
+                            visibility: wgpu::ShaderStages::COMPUTE,
+                            ty: wgpu::BindingType::StorageTexture {
+                                access: wgpu::StorageTextureAccess::WriteOnly,
+                                format: wgpu::TextureFormat::Rgba32Float,
+                                view_dimension: wgpu::TextureViewDimension::D2,
+                            },
+                            count: None,
                         },
-                        count: None,
-                    },
-                ],
-            });
-            let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("env_dynamic"),
-                bind_group_layouts: &[Some(&bgl)],
-                immediate_size: 0,
-            });
-            let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some("make_env"),
-                layout: Some(&pl),
-                module: &module,
-                entry_point: Some("make_env"),
-                compilation_options: Default::default(),
-                cache: None,
-            });
-            let params = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("env_dynamic params"),
-                contents: bytemuck::cast_slice(&EnvFrame::default().params(1, 1)),
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            });
-            let (sv, dv) = (source.array_view(), frame_env.array_view());
-            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("env_dynamic"),
-                layout: &bgl,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: params.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::TextureView(&sv),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: wgpu::BindingResource::TextureView(&dv),
-                    },
-                ],
-            });
-            (pipeline, params, bind_group)
-        })?;
+                    ],
+                });
+                let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some("env_dynamic"),
+                    bind_group_layouts: &[Some(&bgl)],
+                    immediate_size: 0,
+                });
+                let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some("make_env"),
+                    layout: Some(&pl),
+                    module: &module,
+                    entry_point: Some("make_env"),
+                    compilation_options: Default::default(),
+                    cache: None,
+                });
+                let params = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("env_dynamic params"),
+                    contents: bytemuck::cast_slice(&EnvFrame::default().params(1, 1)),
+                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                });
+                let (sv, dv) = (source.array_view(), frame_env.array_view());
+                let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("env_dynamic"),
+                    layout: &bgl,
+                    entries: &[
+                        wgpu::BindGroupEntry {
+                            binding: 0,
+                            resource: params.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 1,
+                            resource: wgpu::BindingResource::TextureView(&sv),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 2,
+                            resource: wgpu::BindingResource::TextureView(&dv),
+                        },
+                    ],
+                });
+                (pipeline, params, bind_group)
+            })?;
         Ok(DynamicLighting {
             source,
             frame_env,

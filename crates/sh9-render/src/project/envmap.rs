@@ -159,9 +159,9 @@ impl GpuEnvMap {
             }
             other => {
                 return Err(RenderError::Invalid(format!(
-                    "the GPU projector takes latlong and cube maps, not {} (use the CPU projection)",
-                    other.kind().name()
-                )))
+                "the GPU projector takes latlong and cube maps, not {} (use the CPU projection)",
+                other.kind().name()
+            )))
             }
         };
         let env = GpuEnvMap::new(gpu, shape, format)?;

@@ -138,7 +138,9 @@ mod tests {
     #[test]
     fn wgsl_constants_name_every_constant() {
         let s = wgsl_constants();
-        for n in ["K00", "K1", "K2M", "K20", "K22", "C1", "C2", "C3", "C4", "C5"] {
+        for n in [
+            "K00", "K1", "K2M", "K20", "K22", "C1", "C2", "C3", "C4", "C5",
+        ] {
             assert!(s.contains(&format!("const {n}: f32 = ")), "{n} in {s}");
         }
     }

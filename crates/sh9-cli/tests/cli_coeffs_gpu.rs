@@ -1,0 +1,131 @@
+//! `sh9 coeffs --gpu`: the same documents as the CPU projection, with the
+//! adapter named; a clear error for layouts and builds it cannot serve.
+#![cfg(feature = "gpu")]
+
+use assert_cmd::Command;
+use serde_json::Value;
+use std::path::PathBuf;
+
+fn probe(rel: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/probes")
+        .join(rel)
+        .display()
+        .to_string()
+}
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let o = Command::cargo_bin("sh9")
+        .unwrap()
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+/// Whether an adapter exists; with `SH9_REQUIRE_GPU=1` a missing one fails.
+fn have_gpu() -> bool {
+    if !sh9_render::list_adapters().is_empty() {
+        return true;
+    }
+    assert!(
+        std::env::var("SH9_REQUIRE_GPU").map_or(true, |v| v != "1"),
+        "SH9_REQUIRE_GPU=1 but no GPU adapter"
+    );
+    eprintln!("SKIPPED: no GPU adapter");
+    false
+}
+
+fn coefficients(doc: &Value) -> Vec<f64> {
+    doc["coefficients"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|row| row.as_array().unwrap().iter().map(|v| v.as_f64().unwrap()))
+        .collect()
+}
+
+#[test]
+fn gpu_json_equals_cpu_json_and_names_the_adapter() {
+    if !have_gpu() {
+        return;
+    }
+    for file in ["latlong/grace_latlong_512x256.hdr", "cross/grace_cross.hdr"] {
+        let path = probe(file);
+        let (code, cpu, err) = run(&["coeffs", "--json", &path]);
+        assert_eq!(code, 0, "{err}");
+        let (code, gpu, err) = run(&["coeffs", "--gpu", "--json", &path]);
+        assert_eq!(code, 0, "{err}");
+        let (cpu, gpu): (Value, Value) = (
+            serde_json::from_str(&cpu).unwrap(),
+            serde_json::from_str(&gpu).unwrap(),
+        );
+        let (a, b) = (coefficients(&gpu), coefficients(&cpu));
+        let num: f64 = a.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum();
+        let den: f64 = b.iter().map(|y| y * y).sum();
+        // The projector's contract (f32 tree sums vs f64): 1e-5 relative L2.
+        assert!((num / den).sqrt() < 1e-5, "{file}: {}", (num / den).sqrt());
+        assert!(!gpu["gpu"]["adapter"].as_str().unwrap().is_empty());
+        assert!(
+            cpu.get("gpu").is_none(),
+            "the CPU document has no gpu field"
+        );
+        assert_eq!(gpu["schema"], cpu["schema"]);
+    }
+}
+
+#[test]
+fn gpu_table_says_where_it_was_projected() {
+    if !have_gpu() {
+        return;
+    }
+    let (code, out, err) = run(&[
+        "coeffs",
+        "--gpu",
+        &probe("latlong/grace_latlong_512x256.hdr"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("L22") && out.contains("projected on the GPU: "),
+        "{out}"
+    );
+}
+
+#[test]
+fn gpu_refuses_an_angular_probe_in_one_line() {
+    if !have_gpu() {
+        return;
+    }
+    let path = probe("angular/grace_probe.hdr");
+    let (code, out, err) = run(&["coeffs", "--gpu", &path]);
+    assert_eq!(code, 1, "{err}");
+    assert!(out.is_empty());
+    // One line from sh9 (Mesa's EGL probe may add its own XDG_RUNTIME_DIR
+    // notes on headless machines; they are not sh9's).
+    let ours = err.lines().filter(|l| !l.contains("XDG_RUNTIME_DIR")).count();
+    assert_eq!(ours, 1, "{err}");
+    assert!(
+        err.contains("grace_probe.hdr") && err.contains("latlong and cube"),
+        "{err}"
+    );
+}
+
+#[test]
+fn adapter_without_gpu_is_a_usage_error() {
+    let (code, _, err) = run(&["coeffs", "--adapter", "0"]);
+    assert_eq!(code, 2, "{err}");
+}
+
+#[test]
+fn an_unknown_adapter_is_a_clear_error() {
+    let (code, _, err) = run(&["coeffs", "--gpu", "--adapter", "no-such-adapter-xyz"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("--gpu") && err.contains("no-such-adapter-xyz"),
+        "{err}"
+    );
+}
