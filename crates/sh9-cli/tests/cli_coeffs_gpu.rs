@@ -106,7 +106,10 @@ fn gpu_refuses_an_angular_probe_in_one_line() {
     assert!(out.is_empty());
     // One line from sh9 (Mesa's EGL probe may add its own XDG_RUNTIME_DIR
     // notes on headless machines; they are not sh9's).
-    let ours = err.lines().filter(|l| !l.contains("XDG_RUNTIME_DIR")).count();
+    let ours = err
+        .lines()
+        .filter(|l| !l.contains("XDG_RUNTIME_DIR"))
+        .count();
     assert_eq!(ours, 1, "{err}");
     assert!(
         err.contains("grace_probe.hdr") && err.contains("latlong and cube"),
