@@ -26,10 +26,10 @@ pub struct Error {
 pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
-    pub fn value(msg: impl Into<String>) -> Self {
+    pub fn value(msg: impl std::fmt::Display) -> Self {
         Error {
             kind: Kind::Value,
-            msg: msg.into(),
+            msg: msg.to_string(),
         }
     }
 

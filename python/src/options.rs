@@ -63,10 +63,11 @@ pub fn resolve_layout(
         (Some(k), _) => k,
         (None, Some(f)) => f,
         (None, None) => LayoutKind::detect(width, height, LayoutKind::Angular).map_err(|e| {
-            Error::value(format!(
-                "{name}: {}",
-                e.replace("pass --layout", "pass layout=")
-            ))
+            let hint = match e {
+                sh9::Error::UnknownLayout { .. } => "; pass layout=",
+                _ => "",
+            };
+            Error::value(format!("{name}: {e}{hint}"))
         })?,
     };
     EnvLayout::new(kind, width, height).map_err(|e| Error::value(format!("{name}: {e}")))

@@ -17,11 +17,13 @@ pub enum CliError {
 }
 
 impl CliError {
-    pub fn usage(msg: impl Into<String>) -> Self {
-        CliError::Usage(msg.into())
+    /// Exit 2 with `msg` (a string or any library error).
+    pub fn usage(msg: impl fmt::Display) -> Self {
+        CliError::Usage(msg.to_string())
     }
-    pub fn runtime(msg: impl Into<String>) -> Self {
-        CliError::Runtime(msg.into())
+    /// Exit 1 with `msg` (a string or any library error).
+    pub fn runtime(msg: impl fmt::Display) -> Self {
+        CliError::Runtime(msg.to_string())
     }
     pub fn exit_code(&self) -> i32 {
         match self {
@@ -46,6 +48,15 @@ impl std::error::Error for CliError {}
 impl From<sh9_io::IoError> for CliError {
     fn from(e: sh9_io::IoError) -> Self {
         CliError::Runtime(e.to_string())
+    }
+}
+
+/// The CLI's wording of a core error: the message, plus the flag that
+/// fixes it where there is one.
+pub fn core_message(e: &sh9::Error) -> String {
+    match e {
+        sh9::Error::UnknownLayout { .. } => format!("{e}; pass --layout"),
+        _ => e.to_string(),
     }
 }
 

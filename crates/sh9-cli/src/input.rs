@@ -125,7 +125,9 @@ pub fn load_env(path: Option<&Path>, args: &EnvArgs) -> Result<EnvInput> {
         (Some(k), _) => k,
         (None, Some(f)) => f,
         (None, None) => LayoutKind::detect(image.width, image.height, LayoutKind::Angular)
-            .map_err(|e| CliError::runtime(format!("{name}: {e}")))?,
+            .map_err(|e| {
+                CliError::runtime(format!("{name}: {}", crate::error::core_message(&e)))
+            })?,
     };
     let layout = cached_layout(kind, image.width, image.height)
         .map_err(|e| CliError::runtime(format!("{name}: {e}")))?;
@@ -141,7 +143,11 @@ pub fn load_env(path: Option<&Path>, args: &EnvArgs) -> Result<EnvInput> {
 /// thousands of same-size maps pays for the disc layouts' exact solid angles
 /// (about a second for a 1000x1000 angular probe on 2 cores) only once.
 /// Clones share the tables.
-fn cached_layout(kind: LayoutKind, w: usize, h: usize) -> std::result::Result<EnvLayout, String> {
+fn cached_layout(
+    kind: LayoutKind,
+    w: usize,
+    h: usize,
+) -> std::result::Result<EnvLayout, sh9::Error> {
     use std::collections::HashMap;
     use std::sync::{Mutex, OnceLock};
     type Cache = Mutex<HashMap<(LayoutKind, usize, usize), EnvLayout>>;

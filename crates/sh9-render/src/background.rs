@@ -35,7 +35,7 @@ impl EnvMap {
         height: usize,
         layout: EnvLayout,
     ) -> Result<EnvMap, RenderError> {
-        ImageView::new(width, height, &data).map_err(RenderError::Invalid)?;
+        ImageView::new(width, height, &data)?;
         if layout.width() != width || layout.height() != height {
             return Err(RenderError::Invalid(format!(
                 "environment image is {width}x{height} but its layout is {}x{}",
@@ -82,28 +82,31 @@ pub enum Background {
 impl Background {
     /// Parses `env`, `transparent` or `#rrggbb` (the `#` optional). `env`
     /// needs the environment map, so the caller supplies it.
-    pub fn parse(s: &str, env: Option<std::sync::Arc<EnvMap>>) -> Result<Background, String> {
+    ///
+    /// # Errors
+    /// [`RenderError::BackgroundNeedsEnvironment`] for `env` without a map,
+    /// [`RenderError::BadBackground`] for anything else not listed.
+    pub fn parse(s: &str, env: Option<std::sync::Arc<EnvMap>>) -> Result<Background, RenderError> {
         let t = s.trim();
         if t.eq_ignore_ascii_case("env") || t.eq_ignore_ascii_case("environment") {
             return env
                 .map(Background::Environment)
-                .ok_or_else(|| "--background env needs an environment map (--env)".to_string());
+                .ok_or(RenderError::BackgroundNeedsEnvironment);
         }
         if t.eq_ignore_ascii_case("transparent") || t.eq_ignore_ascii_case("none") {
             return Ok(Background::Transparent);
         }
         let hex = t.strip_prefix('#').unwrap_or(t);
         if hex.len() == 6 && hex.chars().all(|c| c.is_ascii_hexdigit()) {
-            let v = u32::from_str_radix(hex, 16).map_err(|e| e.to_string())?;
+            let v = u32::from_str_radix(hex, 16)
+                .map_err(|_| RenderError::BadBackground(s.to_owned()))?;
             return Ok(Background::Color([
                 (v >> 16) as u8,
                 (v >> 8) as u8,
                 v as u8,
             ]));
         }
-        Err(format!(
-            "background '{s}': expected env, transparent or #rrggbb"
-        ))
+        Err(RenderError::BadBackground(s.to_owned()))
     }
 }
 

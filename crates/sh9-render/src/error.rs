@@ -7,7 +7,10 @@ use std::fmt;
 /// How to get a GPU adapter on a machine without one (Debian/Ubuntu).
 pub const SOFTWARE_DRIVER_HINT: &str = "install a software driver, e.g. `apt-get install -y mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri` (Mesa lavapipe for Vulkan, llvmpipe for GL), or run on a machine with a GPU driver";
 
+/// Every failure of the renderer. Messages name no front-end flag; the CLI
+/// adds its own from the variant.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum RenderError {
     /// wgpu found no adapter at all.
     NoAdapter,
@@ -30,6 +33,13 @@ pub enum RenderError {
     Invalid(String),
     /// Writing the output image failed.
     Output(String),
+    /// A computation of the math core refused its input (kept as the
+    /// [`source`](std::error::Error::source)).
+    Core(sh9::Error),
+    /// A background spelled as none of `env`, `transparent`, `#rrggbb`.
+    BadBackground(String),
+    /// The `env` background was asked for without an environment map.
+    BackgroundNeedsEnvironment,
 }
 
 impl RenderError {
@@ -65,8 +75,28 @@ impl fmt::Display for RenderError {
             RenderError::Texture { file, reason } => write!(f, "texture {file}: {reason}"),
             RenderError::Invalid(m) => write!(f, "{m}"),
             RenderError::Output(m) => write!(f, "{m}"),
+            RenderError::Core(e) => write!(f, "{e}"),
+            RenderError::BadBackground(s) => {
+                write!(f, "background '{s}': expected env, transparent or #rrggbb")
+            }
+            RenderError::BackgroundNeedsEnvironment => {
+                f.write_str("the env background needs an environment map")
+            }
         }
     }
 }
 
-impl std::error::Error for RenderError {}
+impl std::error::Error for RenderError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            RenderError::Core(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<sh9::Error> for RenderError {
+    fn from(e: sh9::Error) -> Self {
+        RenderError::Core(e)
+    }
+}

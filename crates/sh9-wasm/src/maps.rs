@@ -10,7 +10,7 @@ use sh9::ShCoeffs;
 
 /// Unit direction of texel `(x, y)` of a `w x h` latlong.
 fn latlong_dirs(w: usize, h: usize) -> Result<Vec<[f64; 3]>, String> {
-    let ll = EnvLayout::new(LayoutKind::LatLong, w, h)?;
+    let ll = EnvLayout::new(LayoutKind::LatLong, w, h).map_err(|e| e.to_string())?;
     let mut out = Vec::with_capacity(w * h);
     for y in 0..h {
         for x in 0..w {
@@ -53,7 +53,7 @@ const LUMA: [f64; 3] = [0.2126, 0.7152, 0.0722];
 /// weighted mean direction is exact up to the kernel's curvature there;
 /// with n = 64 (cells of 2.8 degrees) that error is well under 1% of E.
 pub fn bin_lights(map: &EnvMap, n: usize) -> Result<PointLights, String> {
-    let grid = EnvLayout::new(LayoutKind::LatLong, 2 * n, n)?;
+    let grid = EnvLayout::new(LayoutKind::LatLong, 2 * n, n).map_err(|e| e.to_string())?;
     let cells = 2 * n * n;
     let mut power = vec![[0.0f64; 3]; cells];
     let mut wdir = vec![[0.0f64; 3]; cells];
@@ -150,7 +150,7 @@ pub fn error_stats(sh: &[f32], exact: &[f32], w: usize, h: usize) -> Result<Erro
             3 * w * h
         ));
     }
-    let ll = EnvLayout::new(LayoutKind::LatLong, w, h)?;
+    let ll = EnvLayout::new(LayoutKind::LatLong, w, h).map_err(|e| e.to_string())?;
     let lum = |v: &[f32], i: usize| -> f64 { (0..3).map(|c| LUMA[c] * v[3 * i + c] as f64).sum() };
     let (mut sum_err, mut sum_e, mut max_err, mut max_e) = (0.0, 0.0, 0.0f64, 0.0f64);
     let mut min_sh = [f64::INFINITY; 3];

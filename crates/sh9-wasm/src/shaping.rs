@@ -33,7 +33,7 @@ pub fn apply(c: &ShCoeffs, name: &str, cutoff: f64) -> Result<ShCoeffs, String> 
 /// `(cutoff, coefficients)`: the mildest window of the family with E >= 0;
 /// cutoff `None` when none is needed.
 pub fn auto(c: &ShCoeffs, name: &str) -> Result<(Option<f64>, ShCoeffs), String> {
-    let a = window::auto(c, window_of(name)?)?;
+    let a = window::auto(c, window_of(name)?).map_err(|e| e.to_string())?;
     Ok((a.cutoff, a.coeffs))
 }
 

@@ -1,5 +1,7 @@
 //! A borrowed view of a linear RGB float image.
 
+use crate::error::Error;
+
 /// Linear RGB, 3 `f32` per pixel interleaved, row-major, top row first.
 #[derive(Clone, Copy, Debug)]
 pub struct ImageView<'a> {
@@ -10,16 +12,21 @@ pub struct ImageView<'a> {
 
 impl<'a> ImageView<'a> {
     /// Checks that `data` holds exactly `3 * width * height` floats.
-    pub fn new(width: usize, height: usize, data: &'a [f32]) -> Result<Self, String> {
+    ///
+    /// # Errors
+    /// [`Error::SizeOverflow`] when `3 * width * height` overflows `usize`,
+    /// [`Error::BufferLength`] when `data` has another length.
+    pub fn new(width: usize, height: usize, data: &'a [f32]) -> Result<Self, Error> {
         let want = width
             .checked_mul(height)
             .and_then(|n| n.checked_mul(3))
-            .ok_or_else(|| format!("image size {width}x{height} overflows"))?;
+            .ok_or(Error::SizeOverflow { width, height })?;
         if data.len() != want {
-            return Err(format!(
-                "image buffer holds {} floats, {width}x{height} RGB needs {want}",
-                data.len()
-            ));
+            return Err(Error::BufferLength {
+                len: data.len(),
+                width,
+                height,
+            });
         }
         Ok(Self {
             width,

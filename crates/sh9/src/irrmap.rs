@@ -29,6 +29,7 @@
 //! nine-term sum in tests/irr_map.rs).
 
 use crate::coeffs::ShCoeffs;
+use crate::error::Error;
 use crate::irradiance::{eval_matrix, matrices, Mat4};
 use crate::layout::{EnvLayout, LatLong, Layout};
 use std::f64::consts::PI;
@@ -109,14 +110,14 @@ pub fn irradiance_image_into(
     layout: &EnvLayout,
     quantity: Quantity,
     out: &mut [f32],
-) -> Result<(), String> {
+) -> Result<(), Error> {
     let (w, h) = (layout.width(), layout.height());
     if out.len() != 3 * w * h {
-        return Err(format!(
-            "buffer holds {} floats, a {w}x{h} RGB map needs {}",
-            out.len(),
-            3 * w * h
-        ));
+        return Err(Error::BufferLength {
+            len: out.len(),
+            width: w,
+            height: h,
+        });
     }
     let ms = matrices(c).map(|m| scale_matrix(&m, quantity.scale()));
     match layout {

@@ -20,6 +20,7 @@
 
 pub mod basis;
 pub mod coeffs;
+pub mod error;
 pub mod fit;
 pub mod frame;
 pub mod image;
@@ -36,6 +37,7 @@ pub mod sh;
 pub mod window;
 
 pub use coeffs::ShCoeffs;
+pub use error::Error;
 pub use frame::Frame;
 pub use image::ImageView;
 pub use irradiance::{irradiance, matrices, Mat4};

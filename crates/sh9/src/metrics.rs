@@ -26,6 +26,7 @@
 //! normalisation used here. Derivation of 9.4% / 3.1%: tests/reference.rs.
 
 use crate::coeffs::ShCoeffs;
+use crate::error::Error;
 use crate::layout::{EnvLayout, Layout};
 
 /// Rec. 709 luminance weights.
@@ -95,16 +96,15 @@ pub fn compare_maps(
     exact: &[[f64; 3]],
     layout: &EnvLayout,
     phi: [f64; 4],
-) -> Result<ErrorReport, String> {
+) -> Result<ErrorReport, Error> {
     let n = layout.width() * layout.height();
     if approx.len() != n || exact.len() != n {
-        return Err(format!(
-            "maps hold {} and {} texels, the {}x{} layout {n}",
-            approx.len(),
-            exact.len(),
-            layout.width(),
-            layout.height()
-        ));
+        return Err(Error::MapLength {
+            approx: approx.len(),
+            exact: exact.len(),
+            width: layout.width(),
+            height: layout.height(),
+        });
     }
     let w = layout.width();
     let mut samples = Vec::with_capacity(n);

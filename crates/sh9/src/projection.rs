@@ -11,6 +11,7 @@
 
 use crate::basis::{self, BasisConsts, N_COEFFS};
 use crate::coeffs::ShCoeffs;
+use crate::error::Error;
 use crate::image::ImageView;
 use crate::layout::{EnvLayout, LatLong, Layout};
 
@@ -91,23 +92,18 @@ pub struct Projection {
 
 /// Projects `img` (laid out as `layout`) onto the nine basis functions.
 ///
-/// Errors when the image and layout sizes differ.
-pub fn project(img: &ImageView, layout: &EnvLayout) -> Result<ShCoeffs, String> {
+/// # Errors
+/// [`Error::ImageLayoutMismatch`] when the image and layout sizes differ.
+pub fn project(img: &ImageView, layout: &EnvLayout) -> Result<ShCoeffs, Error> {
     project_detailed(img, layout).map(|p| p.coeffs)
 }
 
 /// [`project`], also returning the solid-angle sum.
-pub fn project_detailed(img: &ImageView, layout: &EnvLayout) -> Result<Projection, String> {
-    if img.width != layout.width() || img.height != layout.height() {
-        return Err(format!(
-            "image is {}x{} but the {} layout is {}x{}",
-            img.width,
-            img.height,
-            layout.kind().name(),
-            layout.width(),
-            layout.height()
-        ));
-    }
+///
+/// # Errors
+/// [`Error::ImageLayoutMismatch`] when the image and layout sizes differ.
+pub fn project_detailed(img: &ImageView, layout: &EnvLayout) -> Result<Projection, Error> {
+    Error::check_image_layout(img, layout)?;
     let acc = match layout {
         EnvLayout::LatLong(ll) => rows_reduce(img.height, |y| latlong_row(img, ll, y)),
         EnvLayout::Angular(a) => rows_reduce(img.height, |y| table_row(img, a.row_tables(y), y)),

@@ -29,6 +29,7 @@
 //! tests and for the benchmark that measured the choice (2.5x slower; see
 //! docs/irradiance.md).
 
+use crate::error::Error;
 use crate::image::ImageView;
 use crate::layout::{EnvLayout, Layout};
 use std::ops::{Add, Mul};
@@ -91,8 +92,11 @@ pub struct Texels<T> {
 
 impl<T: Real> Texels<T> {
     /// Every texel of `img` with a non-zero solid angle.
-    pub fn from_image(img: &ImageView, layout: &EnvLayout) -> Result<Self, String> {
-        check_size(img, layout)?;
+    ///
+    /// # Errors
+    /// [`Error::ImageLayoutMismatch`] when the image and layout sizes differ.
+    pub fn from_image(img: &ImageView, layout: &EnvLayout) -> Result<Self, Error> {
+        Error::check_image_layout(img, layout)?;
         let mut b = Builder::default();
         for y in 0..img.height {
             let row = img.row(y);
@@ -162,20 +166,6 @@ impl<T: Real> Builder<T> {
             solid_angle_sum: self.solid_angle_sum,
         }
     }
-}
-
-fn check_size(img: &ImageView, layout: &EnvLayout) -> Result<(), String> {
-    if img.width != layout.width() || img.height != layout.height() {
-        return Err(format!(
-            "image is {}x{} but the {} layout is {}x{}",
-            img.width,
-            img.height,
-            layout.kind().name(),
-            layout.width(),
-            layout.height()
-        ));
-    }
-    Ok(())
 }
 
 /// The sum over one block of chunks for one normal, in `T`, lane by lane.
@@ -283,7 +273,7 @@ pub fn reference_irradiance(
     img: &ImageView,
     layout: &EnvLayout,
     normals: &[[f64; 3]],
-) -> Result<Vec<[f64; 3]>, String> {
+) -> Result<Vec<[f64; 3]>, Error> {
     let t = Texels::<f32>::from_image(img, layout)?;
     Ok(irradiance_at(&t, normals))
 }
@@ -327,7 +317,7 @@ pub fn reference_map(
     img: &ImageView,
     layout: &EnvLayout,
     out: &EnvLayout,
-) -> Result<Vec<[f64; 3]>, String> {
+) -> Result<Vec<[f64; 3]>, Error> {
     let t = Texels::<f32>::from_image(img, layout)?;
-    reference_map_with(&t, out, &|_| true).map_err(|e| e.to_string())
+    Ok(reference_map_with(&t, out, &|_| true)?)
 }

@@ -32,6 +32,7 @@
 
 use crate::basis;
 use crate::coeffs::ShCoeffs;
+use crate::error::Error;
 use crate::frame::{mat3_mul, mat3_mul_vec, transpose, Mat3};
 
 /// `R` about +x by `a` radians (counter-clockwise looking from +x).
@@ -64,12 +65,13 @@ pub fn from_yaw_pitch_roll(yaw_deg: f64, pitch_deg: f64, roll_deg: f64) -> Mat3 
 /// The rotation of a unit quaternion given as `x, y, z, w` (the order glTF
 /// and three.js store). The quaternion is normalised first; a zero or
 /// non-finite one is refused.
-pub fn from_quaternion(q: [f64; 4]) -> Result<Mat3, String> {
+///
+/// # Errors
+/// [`Error::DegenerateQuaternion`] when `|q|` is below 1e-12 or not finite.
+pub fn from_quaternion(q: [f64; 4]) -> Result<Mat3, Error> {
     let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
     if !n.is_finite() || n < 1e-12 {
-        return Err(format!(
-            "quaternion {q:?} has no direction (zero or not finite)"
-        ));
+        return Err(Error::DegenerateQuaternion(q));
     }
     let [x, y, z, w] = q.map(|v| v / n);
     // Standard unit-quaternion rotation matrix (v' = q v q*).
@@ -114,19 +116,21 @@ pub fn det(r: &Mat3) -> f64 {
 /// A rotation matrix from nine numbers, row-major. Refuses anything that is
 /// not a proper rotation to 1e-6 (orthogonal, determinant +1): a typo in a
 /// hand-typed matrix should be an error, not a silently sheared light.
-pub fn from_matrix(m: [f64; 9]) -> Result<Mat3, String> {
+///
+/// # Errors
+/// [`Error::NonFiniteMatrix`], [`Error::NotOrthogonal`] or
+/// [`Error::Reflection`].
+pub fn from_matrix(m: [f64; 9]) -> Result<Mat3, Error> {
     if m.iter().any(|v| !v.is_finite()) {
-        return Err("rotation matrix has a non-finite entry".into());
+        return Err(Error::NonFiniteMatrix);
     }
     let r: Mat3 = [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]];
     let e = orthogonality_error(&r);
     if e > 1e-6 {
-        return Err(format!(
-            "matrix is not orthogonal (|R^T R - I| = {e:.2e}, need < 1e-6)"
-        ));
+        return Err(Error::NotOrthogonal { error: e });
     }
     if det(&r) < 0.0 {
-        return Err("matrix has determinant -1 (a reflection, not a rotation)".into());
+        return Err(Error::Reflection);
     }
     Ok(r)
 }

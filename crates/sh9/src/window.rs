@@ -16,6 +16,7 @@
 //! all three channels so the colour of the light does not shift by band.
 
 use crate::coeffs::ShCoeffs;
+use crate::error::Error;
 use crate::irradiance::{irradiance, irradiance_coeffs};
 use crate::ringing::min_irradiance;
 use std::f64::consts::PI;
@@ -144,7 +145,10 @@ fn worst_min(c: &ShCoeffs) -> f64 {
 /// within 0.2% of 1 for l <= 2) to 1 (band 0 only), then bisects between the
 /// last failing and the first passing cutoff to 1e-6 relative. Fails when
 /// even band 0 alone is negative (a negative mean radiance).
-pub fn auto(c: &ShCoeffs, window: Window) -> Result<AutoWindow, String> {
+///
+/// # Errors
+/// [`Error::NegativeMean`] when band 0 alone is negative somewhere.
+pub fn auto(c: &ShCoeffs, window: Window) -> Result<AutoWindow, Error> {
     if worst_min(c) >= 0.0 {
         return Ok(AutoWindow {
             cutoff: None,
@@ -167,9 +171,7 @@ pub fn auto(c: &ShCoeffs, window: Window) -> Result<AutoWindow, String> {
     let mut lo = match lo {
         Some(l) => l,
         None if ok(1.0) => 1.0,
-        None => {
-            return Err("E(n) < 0 even with band 0 alone: the mean radiance is negative".into())
-        }
+        None => return Err(Error::NegativeMean),
     };
     while (hi - lo) > 1e-6 * lo {
         let mid = 0.5 * (lo + hi);

@@ -221,8 +221,15 @@ fn size_mismatch_is_an_error() {
     let data = vec![0.0f32; 3 * 10 * 5];
     let img = ImageView::new(10, 5, &data).unwrap();
     let e = project_detailed(&img, &l).unwrap_err();
-    assert!(e.contains("10x5"), "{e}");
-    assert!(ImageView::new(10, 5, &data[1..]).is_err());
+    assert!(
+        matches!(e, sh9::Error::ImageLayoutMismatch { image: (10, 5), .. }),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("10x5"), "{e}");
+    assert!(matches!(
+        ImageView::new(10, 5, &data[1..]),
+        Err(sh9::Error::BufferLength { len: 149, .. })
+    ));
 }
 
 #[test]

@@ -493,5 +493,6 @@ fn size_mismatch_is_an_error() {
     let data = vec![0.0f32; 3 * 8 * 8];
     let img = ImageView::new(8, 8, &data).unwrap();
     let e = reference_irradiance(&img, &l, &[[0.0, 0.0, 1.0]]).unwrap_err();
-    assert!(e.contains("8x8"), "{e}");
+    assert!(matches!(e, sh9::Error::ImageLayoutMismatch { .. }), "{e:?}");
+    assert!(e.to_string().contains("8x8"), "{e}");
 }

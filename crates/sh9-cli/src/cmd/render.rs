@@ -198,6 +198,16 @@ fn parse_rotation(s: &str) -> Result<sh9::frame::Mat3> {
     }
 }
 
+/// A `--background` the renderer refused, worded with the CLI's flags.
+fn background_usage(e: sh9_render::RenderError) -> CliError {
+    match e {
+        sh9_render::RenderError::BackgroundNeedsEnvironment => {
+            CliError::usage("--background env needs an environment map (--env)")
+        }
+        other => CliError::usage(other),
+    }
+}
+
 fn runtime(e: sh9_render::RenderError) -> CliError {
     CliError::runtime(e.to_string())
 }
@@ -323,7 +333,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
     // Check the background's spelling before any heavy work.
     if let Some(b) = &a.background {
         if !b.trim().eq_ignore_ascii_case("env") {
-            Background::parse(b, None).map_err(CliError::usage)?;
+            Background::parse(b, None).map_err(background_usage)?;
         }
     }
 
@@ -346,7 +356,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
         None => None,
     };
     let background = match &a.background {
-        Some(b) => Background::parse(b, env_map.clone()).map_err(CliError::usage)?,
+        Some(b) => Background::parse(b, env_map.clone()).map_err(background_usage)?,
         None => match &env_map {
             Some(e) => Background::Environment(e.clone()),
             None => Background::Color([0x40, 0x40, 0x40]),

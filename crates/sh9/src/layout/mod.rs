@@ -19,6 +19,7 @@ pub use latlong::LatLong;
 pub use mirrorball::MirrorBall;
 pub use names::{UnknownLayout, LAYOUT_NAMES};
 
+use crate::error::Error;
 use crate::image::ImageView;
 
 /// The layouts sh9 reads and writes.
@@ -66,9 +67,13 @@ impl LayoutKind {
     /// cross, 4:3 horizontal cross, 1:6 stacked faces. A square image is
     /// ambiguous between angular and mirror ball: `square_default` decides
     /// (sh9's CLI documents `angular`, the Debevec probe format).
-    pub fn detect(width: usize, height: usize, square_default: LayoutKind) -> Result<Self, String> {
+    ///
+    /// # Errors
+    /// [`Error::EmptyImage`] for a zero side, [`Error::UnknownLayout`] when
+    /// the aspect ratio fits none of these.
+    pub fn detect(width: usize, height: usize, square_default: LayoutKind) -> Result<Self, Error> {
         if width == 0 || height == 0 {
-            return Err(format!("image is {width}x{height}: empty"));
+            return Err(Error::EmptyImage { width, height });
         }
         if width == 2 * height {
             Ok(LayoutKind::LatLong)
@@ -81,9 +86,7 @@ impl LayoutKind {
         } else if height == 6 * width {
             Ok(LayoutKind::Faces)
         } else {
-            Err(format!(
-                "image is {width}x{height}, which fits no layout (latlong 2:1, cross 3:4 or 4:3, square angular/mirrorball); pass --layout"
-            ))
+            Err(Error::UnknownLayout { width, height })
         }
     }
 
@@ -158,15 +161,21 @@ pub enum EnvLayout {
 impl EnvLayout {
     /// The layout of `kind` for an image of `width x height`; errors when the
     /// size does not fit the layout.
-    pub fn new(kind: LayoutKind, width: usize, height: usize) -> Result<Self, String> {
+    ///
+    /// # Errors
+    /// [`Error::EmptyImage`] for a zero side, [`Error::LayoutSize`] when the
+    /// size does not fit `kind`.
+    pub fn new(kind: LayoutKind, width: usize, height: usize) -> Result<Self, Error> {
         if width == 0 || height == 0 {
-            return Err(format!("image is {width}x{height}: empty"));
+            return Err(Error::EmptyImage { width, height });
         }
-        let bad = |what: &str| {
-            Err(format!(
-                "image is {width}x{height}, but a {} map must be {what}",
-                kind.name()
-            ))
+        let bad = |need: &'static str| {
+            Err(Error::LayoutSize {
+                kind,
+                width,
+                height,
+                need,
+            })
         };
         Ok(match kind {
             LayoutKind::LatLong => {
@@ -210,7 +219,10 @@ impl EnvLayout {
 
     /// The layout of `kind` at characteristic size `size` (see
     /// [`LayoutKind::dims_for`]).
-    pub fn with_size(kind: LayoutKind, size: usize) -> Result<Self, String> {
+    ///
+    /// # Errors
+    /// [`Error::EmptyImage`] for `size == 0`.
+    pub fn with_size(kind: LayoutKind, size: usize) -> Result<Self, Error> {
         let (w, h) = kind.dims_for(size);
         Self::new(kind, w, h)
     }
