@@ -32,6 +32,10 @@ pub struct Uniforms {
 
 const _: () = assert!(std::mem::size_of::<Uniforms>() == 416);
 
+/// Byte offset of `irr_r` (then `irr_g`, `irr_b`, 64 bytes each): where
+/// dynamic lighting copies the GPU-projected matrices.
+pub const IRRADIANCE_OFFSET: u64 = 192;
+
 impl Uniforms {
     /// Uniforms for one draw. `view_proj` and `model` are row-major;
     /// `irradiance` are the three RH2001 eq. 12 matrices (R, G, B).
@@ -79,7 +83,10 @@ mod tests {
         let u = Uniforms::zeroed();
         let base = &u as *const Uniforms as usize;
         let off = |p: *const u8| p as usize - base;
-        assert_eq!(off(u.irr_r.as_ptr() as *const u8), 192);
+        assert_eq!(
+            off(u.irr_r.as_ptr() as *const u8),
+            IRRADIANCE_OFFSET as usize
+        );
         assert_eq!(off(u.base_color.as_ptr() as *const u8), 384);
         assert_eq!(off(&u.exposure as *const f32 as *const u8), 400);
         assert_eq!(off(&u.flags as *const u32 as *const u8), 408);

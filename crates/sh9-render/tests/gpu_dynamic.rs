@@ -92,3 +92,69 @@ fn sun_frames_equal_the_cpu_projection_of_the_same_sky() {
     // The projector's 1e-5 bound (the composited map is exact in f32).
     assert!(e < 1e-5, "{e:e}");
 }
+
+#[test]
+fn dynamic_render_matches_the_cpu_reference_of_the_rotated_coefficients() {
+    use sh9_render::*;
+    let Some(gpu) = common::gpu() else { return };
+    let img = grace();
+    let view = sh9::ImageView::new(img.width, img.height, &img.data).unwrap();
+    let layout = EnvLayout::new(LayoutKind::LatLong, img.width, img.height).unwrap();
+    let original = sh9::project(&view, &layout).unwrap();
+    let projector = GpuProjector::new(&gpu).unwrap();
+    let dynamic = DynamicLighting::new(&gpu, &projector, &view).unwrap();
+    let r = Renderer::new(gpu).unwrap();
+    let albedo = [0.8; 3];
+    let scene = r.upload(&shapes::sphere_scene(512, 256, albedo)).unwrap();
+    let f = EnvFrame {
+        yaw: 1.1,
+        sun: None,
+    };
+    // The settings' own lighting is zero: every bit of light comes from the
+    // GPU-projected matrices copied in the frame's submission.
+    let mut s = RenderSettings::new(160, 128, Lighting::from_coeffs(&sh9::ShCoeffs::zero()));
+    s.tonemap = ToneMap::Reinhard;
+    s.background = Background::Color([32, 64, 96]);
+    let mut target = r.target(&s).unwrap();
+    r.draw_dynamic(&mut target, &scene, &s, &dynamic, &f)
+        .unwrap();
+    let out = r.read(&target).unwrap();
+    let rc = sh9::rotation::rotate(&original, &f.rotation());
+    let reference = cpu_ref::render_sphere(
+        &cpu_ref::SphereRef {
+            center: [0.0; 3],
+            radius: 1.0,
+            albedo,
+            coeffs: &rc,
+            rotation: f.rotation(),
+            background: &s.background,
+            exposure: s.exposure,
+            tonemap: s.tonemap,
+        },
+        &out.camera,
+        s.width,
+        s.height,
+    );
+    // The tolerance of tests/gpu_sphere.rs: interior pixels within 2 codes
+    // (f32 shading and 8-bit rounding), mean under 0.35.
+    let (mut worst, mut sum, mut n) = (0i32, 0i64, 0i64);
+    for y in 0..s.height {
+        for x in 0..s.width {
+            if reference.interior(x, y) {
+                let (g, c) = (out.rgba8(x, y).unwrap(), reference.pixel(x, y));
+                for ch in 0..3 {
+                    let d = (i32::from(g[ch]) - i32::from(c[ch])).abs();
+                    worst = worst.max(d);
+                    sum += i64::from(d);
+                    n += 1;
+                }
+            }
+        }
+    }
+    let mean = sum as f64 / n as f64;
+    eprintln!("dynamic render: worst {worst}, mean {mean:.3} over {n}");
+    assert!(
+        n > 1000 && worst <= 2 && mean < 0.35,
+        "worst {worst}, mean {mean}"
+    );
+}

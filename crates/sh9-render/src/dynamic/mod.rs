@@ -221,6 +221,18 @@ impl DynamicLighting {
         self.plan.encode(encoder);
     }
 
+    /// Records the copy of the projected matrices (RH2001 eq. 12, R G B)
+    /// into a draw's uniform buffer, where the shader's `irr_r/g/b` are.
+    pub fn copy_matrices(&self, encoder: &mut wgpu::CommandEncoder, uniforms: &wgpu::Buffer) {
+        encoder.copy_buffer_to_buffer(
+            self.plan.output(),
+            crate::project::plan::OUTPUT_MATRICES_OFFSET,
+            uniforms,
+            crate::uniforms::IRRADIANCE_OFFSET,
+            3 * 64,
+        );
+    }
+
     /// The frame's environment texture (latlong, rgba32float).
     pub fn frame_env(&self) -> &GpuEnvMap {
         &self.frame_env

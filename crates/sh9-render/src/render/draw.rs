@@ -101,6 +101,39 @@ impl Renderer {
         scene: &GpuScene,
         s: &RenderSettings,
     ) -> Result<Camera, RenderError> {
+        self.draw_after(target, scene, s, |_, _| {})
+    }
+
+    /// [`Renderer::draw`] with the lighting made on the GPU in the same
+    /// submission: `dynamic` makes frame `f`'s environment and projects it,
+    /// and its RH2001 eq. 12 matrices are copied into every draw's uniforms
+    /// (replacing `s.lighting.matrices`) before the render pass — no
+    /// readback between the environment and the shading.
+    pub fn draw_dynamic(
+        &self,
+        target: &mut Target,
+        scene: &GpuScene,
+        s: &RenderSettings,
+        dynamic: &crate::dynamic::DynamicLighting,
+        f: &crate::dynamic::EnvFrame,
+    ) -> Result<Camera, RenderError> {
+        self.draw_after(target, scene, s, |enc, draws| {
+            dynamic.encode(&self.gpu, enc, f);
+            for u in draws {
+                dynamic.copy_matrices(enc, u);
+            }
+        })
+    }
+
+    /// `draw`, with `pre` recorded into the frame's encoder before the
+    /// render pass (given each draw's uniform buffer).
+    fn draw_after(
+        &self,
+        target: &mut Target,
+        scene: &GpuScene,
+        s: &RenderSettings,
+        pre: impl FnOnce(&mut wgpu::CommandEncoder, &[&wgpu::Buffer]),
+    ) -> Result<Camera, RenderError> {
         check_settings(target, s)?;
         let cam = s.camera.resolve(&scene.bounds, s.width, s.height);
         let (tonemap_code, flags) = match s.output {
@@ -137,7 +170,7 @@ impl Renderer {
                 None => None,
             },
         };
-        self.encode_frame(target, scene, &pipes, clear_color(&s.background));
+        self.encode_frame(target, scene, &pipes, clear_color(&s.background), pre);
         target.transparent = matches!(s.background, Background::Transparent);
         target.camera = Some(cam);
         Ok(cam)
@@ -199,6 +232,7 @@ impl Renderer {
         scene: &GpuScene,
         pipes: &FramePipelines,
         clear: wgpu::Color,
+        pre: impl FnOnce(&mut wgpu::CommandEncoder, &[&wgpu::Buffer]),
     ) {
         let mut enc = self
             .gpu
@@ -206,6 +240,8 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("frame"),
             });
+        let uniforms: Vec<&wgpu::Buffer> = scene.draws.iter().map(|d| &d.uniforms).collect();
+        pre(&mut enc, &uniforms);
         {
             let (view, resolve) = match &target.msaa {
                 Some(m) => (m, Some(&target.resolve_view)),
