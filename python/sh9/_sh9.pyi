@@ -35,7 +35,7 @@ def load(path: _Path) -> _F32:
     """
     ...
 
-def project(image: _Array, layout: Optional[str] = None, frame: str = "probe", exposure: float = 1.0, sanitize: bool = False) -> _F64:
+def project(image: _Array, layout: Optional[str] = None, frame: str = "probe", exposure: float = 1.0, sanitize: bool = False, bands: int = 3) -> _F64:
     """The nine RGB lighting coefficients of an environment map held in memory.
 
     ``image``: linear RGB radiance, shape ``(H, W, 3)``, row 0 at the top. A
@@ -56,10 +56,16 @@ def project(image: _Array, layout: Optional[str] = None, frame: str = "probe", e
     L00, L1-1, L10, L11, L2-2, L2-1, L20, L21, L22 (real SH, no
     Condon-Shortley phase, orthonormal); columns R, G, B. The GIL is
     released while projecting.
+
+    ``bands``: the number of bands N (degrees l = 0 .. N-1, 1 to 32; default
+    3, the nine above). Returns ``(N*N, 3)`` rows in the order
+    ``l (l + 1) + m`` (the same convention generalised: z polar, m > 0 with
+    cos(m phi), m < 0 with sin(|m| phi), no Condon-Shortley phase); the
+    first nine are those of ``bands=3`` bit for bit.
     """
     ...
 
-def project_file(path: _Path, layout: Optional[str] = None, frame: str = "probe", exposure: float = 1.0, sanitize: bool = False) -> _F64:
+def project_file(path: _Path, layout: Optional[str] = None, frame: str = "probe", exposure: float = 1.0, sanitize: bool = False, bands: int = 3) -> _F64:
     """The nine RGB lighting coefficients of an environment-map file — the
     numbers ``sh9 coeffs --json FILE`` prints, from the same code.
 
@@ -72,7 +78,8 @@ def project_file(path: _Path, layout: Optional[str] = None, frame: str = "probe"
     Raises ``OSError``/``FileNotFoundError`` for files that cannot be read or
     decoded, ``ValueError`` for a size that fits no layout or NaN/Inf pixels.
     Decoder notes and negative-pixel notes become ``UserWarning``s. The GIL
-    is released while loading and projecting.
+    is released while loading and projecting. ``bands``: as for ``project``
+    (``(N*N, 3)`` for N bands).
     """
     ...
 
@@ -107,6 +114,29 @@ def matrices(coeffs: _Array) -> _F64:
     """
     ...
 
+def radiance(coeffs: _Array, directions: _Array) -> _F64:
+    """The band-limited radiance ``L(d) = sum_lm L_lm Y_lm(d)``: the
+    environment as its coefficients reconstruct it (not irradiance).
+
+    ``coeffs``: ``(N*N, 3)`` raw L_lm of any number of bands N (``(9, 3)``
+    for the nine), as ``project(..., bands=N)`` returns. ``directions``:
+    ``(..., 3)`` in the frame of ``coeffs``, each normalised first (a zero
+    or non-finite one raises ``ValueError``). Returns float64 ``(..., 3)``
+    in the map's radiance unit. The GIL is released.
+    """
+    ...
+
+def clamped_cosine_factors(bands: int) -> _F64:
+    """The clamped-cosine factors ``A_l`` for ``l = 0 .. bands-1``, float64
+    ``(bands,)``: irradiance coefficients are ``E_lm = A_l L_lm`` for the
+    ``(N*N, 3)`` raw coefficients of ``project(..., bands=N)`` (``(9, 3)``
+    for three bands). Exact for every l by Funk-Hecke: ``A_0 = pi``,
+    ``A_1 = 2 pi/3``, ``A_l = 0`` for odd l > 1, and for even l
+    ``2 pi (-1)^(l/2+1) (l-1)!!/l!! / ((l-1)(l+2))`` (``A_2 = pi/4``,
+    ``A_4 = -pi/24``), derived in ``sh9::sh::irradiance``.
+    """
+    ...
+
 def irradiance(coeffs: _Array, normals: _Array) -> _F64:
     """Irradiance for surface normals, by the nine-term sum of RH2001 eq. 8,
     ``E(n) = sum_lm A_l L_lm Y_lm(n)`` with ``A = (pi, 2 pi/3, pi/4)``.
@@ -117,6 +147,10 @@ def irradiance(coeffs: _Array, normals: _Array) -> _F64:
     irradiance E (R, G, B) in the radiance unit of the map times sr (W/m^2
     for radiance in W/(m^2 sr)); a Lambertian surface of albedo ``a`` has
     radiance ``a * E / pi``. The GIL is released; large arrays use all cores.
+
+    Any number of bands: ``coeffs`` of shape ``(N*N, 3)`` (``project(...,
+    bands=N)``) use the exact clamped-cosine ``A_l`` of every l
+    (``A_3 = 0``, ``A_4 = -pi/24``, ...; ``clamped_cosine_factors``).
     """
     ...
 
@@ -170,6 +204,10 @@ def rotate(coeffs: _Array, R: _Array) -> _F64:
     roll). Raises ``ValueError`` unless ``R`` is orthogonal to 1e-6 with
     determinant +1 (a reflection changes handedness: ``convert_frame`` is the
     way between frames). Returns float64 ``(9, 3)``.
+
+    Any number of bands: ``coeffs`` of shape ``(N*N, 3)`` are rotated by
+    the Ivanic-Ruedenberg recurrences (``sh9::sh::rotate``), same meaning,
+    returning ``(N*N, 3)``.
     """
     ...
 

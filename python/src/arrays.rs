@@ -155,6 +155,48 @@ pub fn coeffs(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<ShCoeffs> {
     Ok(ShCoeffs::from_flat(&flat))
 }
 
+/// `(N*N, 3)` coefficients of N bands (rows in the order `l (l + 1) + m`),
+/// all finite.
+pub fn coeffs_bands(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<sh9::sh::ShN> {
+    let a = f64_array(py, obj, "coeffs")?;
+    let shape = a.shape().to_vec();
+    if shape.len() != 2 || shape[1] != 3 {
+        return Err(Error::value(format!(
+            "coeffs must have shape (N*N, 3) (N bands, rows in the order l(l+1)+m; columns R, G, B), got {}",
+            shape_text(&shape)
+        ))
+        .into());
+    }
+    let v = a.readonly().as_slice()?.to_vec();
+    if v.iter().any(|x| !x.is_finite()) {
+        return Err(Error::value("coeffs hold NaN or infinite values").into());
+    }
+    let rows = v.chunks_exact(3).map(|r| [r[0], r[1], r[2]]).collect();
+    sh9::sh::ShN::from_rows(rows).map_err(|e| Error::value(format!("coeffs: {e}")).into())
+}
+
+/// `Some` N-band coefficients when `obj` is a `(N*N, 3)` array with
+/// `N != 3`: the functions that take any number of bands go on with the
+/// nine-coefficient path (and its messages) otherwise.
+pub fn other_bands(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Option<sh9::sh::ShN>> {
+    let a = f64_array(py, obj, "coeffs")?;
+    let shape = a.shape();
+    let square = |n: usize| {
+        let b = (n as f64).sqrt().round() as usize;
+        b * b == n
+    };
+    if shape.len() == 2 && shape[1] == 3 && shape[0] != 9 && square(shape[0]) {
+        return coeffs_bands(py, obj).map(Some);
+    }
+    Ok(None)
+}
+
+/// A `(N*N, 3)` float64 array of N-band coefficients.
+pub fn bands_out<'py>(py: Python<'py>, c: &sh9::sh::ShN) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let n = c.c.len();
+    array_out(py, c.c.iter().flatten().copied().collect(), &[n, 3])
+}
+
 /// A 3x3 matrix, finite.
 pub fn mat3(py: Python<'_>, obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Mat3> {
     let a = f64_array(py, obj, what)?;

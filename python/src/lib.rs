@@ -9,6 +9,7 @@
 
 mod arrays;
 mod background;
+mod bands;
 mod batch;
 mod error;
 mod export;
@@ -49,6 +50,8 @@ fn _sh9(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(lighting::rotation_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(reference::reference_irradiance, m)?)?;
     m.add_function(wrap_pyfunction!(lighting::convert_frame, m)?)?;
+    m.add_function(wrap_pyfunction!(bands::radiance, m)?)?;
+    m.add_function(wrap_pyfunction!(bands::clamped_cosine_factors, m)?)?;
     m.add_function(wrap_pyfunction!(render::render_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(export::export, m)?)?;
     Ok(())

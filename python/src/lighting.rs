@@ -54,12 +54,19 @@ pub(crate) fn unit(v: &[f64], i: usize, what: &str) -> Result<[f64; 3], Error> {
 /// irradiance E (R, G, B) in the radiance unit of the map times sr (W/m^2
 /// for radiance in W/(m^2 sr)); a Lambertian surface of albedo ``a`` has
 /// radiance ``a * E / pi``. The GIL is released; large arrays use all cores.
+///
+/// Any number of bands: ``coeffs`` of shape ``(N*N, 3)`` (``project(...,
+/// bands=N)``) use the exact clamped-cosine ``A_l`` of every l
+/// (``A_3 = 0``, ``A_4 = -pi/24``, ...; ``clamped_cosine_factors``).
 #[pyfunction]
 pub fn irradiance<'py>(
     py: Python<'py>,
     coeffs: &Bound<'py, PyAny>,
     normals: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    if let Some(c) = arrays::other_bands(py, coeffs)? {
+        return crate::bands::irradiance_bands(py, &c, normals);
+    }
     let c = arrays::coeffs(py, coeffs)?;
     let (n, shape) = arrays::vectors(py, normals, "normals")?;
     let ro = n.readonly();
@@ -143,6 +150,10 @@ pub fn irradiance_map<'py>(
 /// roll). Raises ``ValueError`` unless ``R`` is orthogonal to 1e-6 with
 /// determinant +1 (a reflection changes handedness: ``convert_frame`` is the
 /// way between frames). Returns float64 ``(9, 3)``.
+///
+/// Any number of bands: ``coeffs`` of shape ``(N*N, 3)`` are rotated by
+/// the Ivanic-Ruedenberg recurrences (``sh9::sh::rotate``), same meaning,
+/// returning ``(N*N, 3)``.
 #[pyfunction]
 #[pyo3(name = "rotate", signature = (coeffs, R))]
 #[allow(non_snake_case)]
@@ -151,7 +162,11 @@ pub fn rotate<'py>(
     coeffs: &Bound<'py, PyAny>,
     R: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let c = arrays::coeffs(py, coeffs)?;
+    let other = arrays::other_bands(py, coeffs)?;
+    let c = match other {
+        Some(_) => ShCoeffs::zero(),
+        None => arrays::coeffs(py, coeffs)?,
+    };
     let r = arrays::mat3(py, R, "R")?;
     let r = sh9::rotation::from_matrix(
         r.as_flattened()
@@ -159,6 +174,9 @@ pub fn rotate<'py>(
             .map_err(|_| Error::value("R: 9 numbers"))?,
     )
     .map_err(|e| Error::value(format!("R: {e}")))?;
+    if let Some(cn) = other {
+        return crate::bands::rotate_bands(py, &cn, &r);
+    }
     arrays::coeffs_out(py, &sh9::rotation::rotate(&c, &r))
 }
 

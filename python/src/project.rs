@@ -92,8 +92,14 @@ pub fn load<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyArrayD
 /// L00, L1-1, L10, L11, L2-2, L2-1, L20, L21, L22 (real SH, no
 /// Condon-Shortley phase, orthonormal); columns R, G, B. The GIL is
 /// released while projecting.
+///
+/// ``bands``: the number of bands N (degrees l = 0 .. N-1, 1 to 32; default
+/// 3, the nine above). Returns ``(N*N, 3)`` rows in the order
+/// ``l (l + 1) + m`` (the same convention generalised: z polar, m > 0 with
+/// cos(m phi), m < 0 with sin(|m| phi), no Condon-Shortley phase); the
+/// first nine are those of ``bands=3`` bit for bit.
 #[pyfunction]
-#[pyo3(signature = (image, layout=None, frame="probe", exposure=1.0, sanitize=false))]
+#[pyo3(signature = (image, layout=None, frame="probe", exposure=1.0, sanitize=false, bands=3))]
 pub fn project<'py>(
     py: Python<'py>,
     image: &Bound<'py, PyAny>,
@@ -101,8 +107,24 @@ pub fn project<'py>(
     frame: &str,
     exposure: f64,
     sanitize: bool,
+    bands: usize,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let opts = Options::parse(layout, frame, exposure, sanitize)?;
+    if bands != 3 {
+        let arr = arrays::image_f32(py, image)?;
+        let (h, w) = (arr.shape()[0], arr.shape()[1]);
+        let ro = arr
+            .try_readonly()
+            .map_err(|e| Error::value(format!("image: cannot read the array: {e}")))?;
+        let data: &[f32] = ro.as_slice()?;
+        let (c, warnings) = py.detach(|| {
+            project_slice_with(data, w, h, &opts, |v, l, n| {
+                crate::bands::compute(v, l, n, opts.frame, bands)
+            })
+        })?;
+        warn_all(py, &warnings)?;
+        return arrays::bands_out(py, &c);
+    }
     let arr = arrays::image_f32(py, image)?;
     let (h, w) = (arr.shape()[0], arr.shape()[1]);
     let ro = arr
@@ -122,6 +144,17 @@ fn project_slice(
     h: usize,
     opts: &Options,
 ) -> Result<(Projected, Vec<String>)> {
+    project_slice_with(data, w, h, opts, |v, l, n| compute(v, l, n, opts.frame))
+}
+
+/// [`project_slice`] with the projection given (nine or N bands).
+fn project_slice_with<T>(
+    data: &[f32],
+    w: usize,
+    h: usize,
+    opts: &Options,
+    compute: impl Fn(&ImageView, &sh9::EnvLayout, &str) -> Result<T>,
+) -> Result<(T, Vec<String>)> {
     let name = "image";
     let mut warnings = Vec::new();
     let report = scan_pixels(data, w);
@@ -141,10 +174,10 @@ fn project_slice(
             img.scale(opts.exposure as f32);
         }
         let view = ImageView::new(w, h, &img.data).map_err(Error::value)?;
-        compute(&view, &layout, name, opts.frame)?
+        compute(&view, &layout, name)?
     } else {
         let view = ImageView::new(w, h, data).map_err(Error::value)?;
-        compute(&view, &layout, name, opts.frame)?
+        compute(&view, &layout, name)?
     };
     Ok((p, warnings))
 }
@@ -161,9 +194,10 @@ fn project_slice(
 /// Raises ``OSError``/``FileNotFoundError`` for files that cannot be read or
 /// decoded, ``ValueError`` for a size that fits no layout or NaN/Inf pixels.
 /// Decoder notes and negative-pixel notes become ``UserWarning``s. The GIL
-/// is released while loading and projecting.
+/// is released while loading and projecting. ``bands``: as for ``project``
+/// (``(N*N, 3)`` for N bands).
 #[pyfunction]
-#[pyo3(signature = (path, layout=None, frame="probe", exposure=1.0, sanitize=false))]
+#[pyo3(signature = (path, layout=None, frame="probe", exposure=1.0, sanitize=false, bands=3))]
 pub fn project_file<'py>(
     py: Python<'py>,
     path: PathBuf,
@@ -171,8 +205,24 @@ pub fn project_file<'py>(
     frame: &str,
     exposure: f64,
     sanitize: bool,
+    bands: usize,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let opts = Options::parse(layout, frame, exposure, sanitize)?;
+    if bands != 3 {
+        let (input, c) = py.detach(|| -> Result<_> {
+            let input = files::load_env(&path, &opts)?;
+            let c = crate::bands::compute(
+                &input.view(),
+                &input.layout,
+                &input.name,
+                opts.frame,
+                bands,
+            )?;
+            Ok((input, c))
+        })?;
+        warn_all(py, &input.warnings)?;
+        return arrays::bands_out(py, &c);
+    }
     let (input, p) = py.detach(|| project_path(&path, &opts))?;
     warn_all(py, &input.warnings)?;
     arrays::coeffs_out(py, &p.coeffs)

@@ -40,11 +40,11 @@ SIGNATURES = {
     "load": "def load(path: _Path) -> _F32:",
     "project": (
         "def project(image: _Array, layout: Optional[str] = None, frame: str = \"probe\", "
-        "exposure: float = 1.0, sanitize: bool = False) -> _F64:"
+        "exposure: float = 1.0, sanitize: bool = False, bands: int = 3) -> _F64:"
     ),
     "project_file": (
         "def project_file(path: _Path, layout: Optional[str] = None, frame: str = \"probe\", "
-        "exposure: float = 1.0, sanitize: bool = False) -> _F64:"
+        "exposure: float = 1.0, sanitize: bool = False, bands: int = 3) -> _F64:"
     ),
     "_project_files": (
         "def _project_files(paths: Sequence[_Path], layout: Optional[str] = None, "
@@ -56,6 +56,8 @@ SIGNATURES = {
         "def _bench_core(image: _Array, layout: Optional[str] = None, repeats: int = 11) -> List[float]:"
     ),
     "matrices": "def matrices(coeffs: _Array) -> _F64:",
+    "radiance": "def radiance(coeffs: _Array, directions: _Array) -> _F64:",
+    "clamped_cosine_factors": "def clamped_cosine_factors(bands: int) -> _F64:",
     "irradiance": "def irradiance(coeffs: _Array, normals: _Array) -> _F64:",
     "irradiance_map": (
         "def irradiance_map(coeffs: _Array, layout: str, size: int, frame: str = \"probe\", "

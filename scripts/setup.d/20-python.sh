@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Python bindings: a virtual environment at .venv (gitignored) with maturin,
-# numpy, pytest, dask[distributed] and mypy (for the typing test) from PyPI,
+# numpy, scipy (the independent projection of test_bands.py), pytest,
+# dask[distributed] and mypy (for the typing test) from PyPI,
 # and the sh9 wheel, built once by `maturin build --release` into .whl/
 # (the abi3 wheel a user installs: the README's second install command) and
 # installed into .venv. test.d/25-wheel.sh installs the same file into a
@@ -38,11 +39,11 @@ if ! "$venv/bin/python" -c 'import sys' >/dev/null 2>&1; then
   fi
 fi
 
-if ! "$venv/bin/python" -c 'import numpy, pytest, distributed, mypy' >/dev/null 2>&1 \
+if ! "$venv/bin/python" -c 'import numpy, scipy, pytest, distributed, mypy' >/dev/null 2>&1 \
    || ! "$venv/bin/maturin" --version >/dev/null 2>&1; then
-  echo "installing maturin, numpy, pytest, dask[distributed], mypy into $venv" >&2
+  echo "installing maturin, numpy, scipy, pytest, dask[distributed], mypy into $venv" >&2
   "$venv/bin/python" -m pip install -q --upgrade pip
-  "$venv/bin/python" -m pip install -q "maturin>=1.5,<2" "numpy>=1.21" "pytest>=7" "dask[distributed]>=2023.1" "mypy>=1.5"
+  "$venv/bin/python" -m pip install -q "maturin>=1.5,<2" "numpy>=1.21" "scipy>=1.7" "pytest>=7" "dask[distributed]>=2023.1" "mypy>=1.5"
 fi
 
 # Everything the wheel is built from.

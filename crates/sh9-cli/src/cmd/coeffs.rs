@@ -21,7 +21,8 @@ const EXAMPLES: &str = "Examples:
   sh9 coeffs --format threejs sky.hdr   # for an engine (docs/conventions.md)
   # yaw 90 degrees, then the mildest window with E(n) >= 0:
   sh9 coeffs --rotate 90,0,0 --window auto sky.hdr
-  sh9 coeffs --gpu --json sky.hdr       # on the GPU; \"gpu\" names the adapter";
+  sh9 coeffs --gpu --json sky.hdr       # on the GPU; \"gpu\" names the adapter
+  sh9 coeffs --bands 9 --json sky.hdr   # 81 coefficients per channel (l <= 8)";
 
 #[derive(Args, Debug)]
 #[command(before_help = EXAMPLES)]
@@ -52,6 +53,13 @@ pub struct CoeffsArgs {
 
     #[command(flatten)]
     pub shape: crate::cmd::export::ShapeArgs,
+
+    /// Number of SH bands N (degrees l = 0 .. N-1, N^2 coefficients per
+    /// channel), 1 to 32. 3 = the paper's nine. The first nine of any N are
+    /// the nine-coefficient values; the irradiance matrices and minimum of E
+    /// are those of l <= 2; engine formats take only N <= 3.
+    #[arg(long, default_value_t = 3, value_name = "N", value_parser = crate::cmd::bands::parse_bands)]
+    pub bands: usize,
 
     /// Show a progress bar on stderr (default: when several files are given
     /// and stderr is a terminal).
@@ -87,6 +95,9 @@ pub struct CoeffsResult {
     pub shaping: crate::cmd::export::Shaping,
     /// With `--gpu`: the adapter that projected it (the JSON `"gpu"` field).
     pub gpu: Option<Value>,
+    /// `--bands`, and the N-band coefficients (in `frame`) when N != 3.
+    pub bands: usize,
+    pub high: Option<sh9::sh::ShN>,
 }
 
 /// Projects one loaded map, on the GPU when `gpu` is given.
@@ -110,6 +121,8 @@ pub fn compute(
         exposure,
         shaping: Default::default(),
         gpu: gpu.map(|g| g.json_field()),
+        bands: 3,
+        high: None,
     })
 }
 
@@ -133,6 +146,7 @@ pub fn document(r: &CoeffsResult) -> Map<String, Value> {
         m.insert("gpu".into(), g.clone());
     }
     crate::cmd::export::extend_document(&mut m, &r.shaping);
+    crate::cmd::bands::extend_document(&mut m, r.bands, r.high.as_ref());
     m
 }
 
@@ -151,6 +165,24 @@ pub fn table(r: &CoeffsResult) -> String {
         r.frame.name()
     );
     s.push_str(&output::coeffs_table(&r.coeffs));
+    let _ = writeln!(s, "{:>6} {:>12} {:>12} {:>12}", "", "R", "G", "B");
+    for (name, c) in crate::cmd::bands::table_rows(&r.coeffs, r.high.as_ref()) {
+        let _ = writeln!(s, "{name:>6} {:>12.6} {:>12.6} {:>12.6}", c[0], c[1], c[2]);
+    }
+    let _ = writeln!(
+        s,
+        "Irradiance matrices (E(n) = n^T M n, n = (x, y, z, 1), RH2001 eq. 12):"
+    );
+    for (ch, m) in ["R", "G", "B"].iter().zip(sh9::matrices(&r.coeffs).iter()) {
+        for (k, row) in m.iter().enumerate() {
+            let lead = if k == 0 { *ch } else { " " };
+            let _ = writeln!(
+                s,
+                "  {lead} [{:>11.6} {:>11.6} {:>11.6} {:>11.6}]",
+                row[0], row[1], row[2], row[3]
+            );
+        }
+    }
     let _ = write!(
         s,
         "solid angle sum {:.9} (4 pi = {:.9})",
@@ -165,6 +197,18 @@ pub fn table(r: &CoeffsResult) -> String {
         let _ = write!(s, "\n{}", extra.trim_end());
     }
     s
+}
+
+/// Adds the N-band coefficients for `--bands N` (N != 3).
+fn with_bands(mut r: CoeffsResult, args: &CoeffsArgs) -> Result<CoeffsResult> {
+    r.bands = args.bands;
+    if args.bands != 3 {
+        let rot = crate::cmd::export::rotation(&args.shape)?.map(|(m, _)| m);
+        let high =
+            crate::cmd::bands::project(&r.input, r.frame, args.bands, &r.coeffs, &r.shaping, rot)?;
+        r.high = Some(high);
+    }
+    Ok(r)
 }
 
 /// Image files under `dir`, sorted, recursively.
@@ -186,6 +230,7 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
 
 pub fn run(args: CoeffsArgs) -> Result<()> {
     let args = crate::cmd::export::resolve_format(args)?;
+    crate::cmd::bands::check_format(args.bands, crate::cmd::export::export_name(&args.shape))?;
     let mut inputs: Vec<Option<PathBuf>> = Vec::new();
     if args.files.is_empty() {
         inputs.push(None);
@@ -217,7 +262,8 @@ pub fn run(args: CoeffsArgs) -> Result<()> {
         .map(|p| {
             let r = load_env(p.as_deref(), &args.env)
                 .and_then(|i| compute(i, args.frame, args.env.exposure, gpu.as_ref()))
-                .and_then(|r| crate::cmd::export::shape_result(r, &args.shape));
+                .and_then(|r| crate::cmd::export::shape_result(r, &args.shape))
+                .and_then(|r| with_bands(r, &args));
             bar.inc(1);
             r
         })

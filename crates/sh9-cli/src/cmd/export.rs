@@ -471,6 +471,14 @@ pub fn resolve_format(
     Ok(a)
 }
 
+/// The name of the engine format `--format` names, if it names one.
+pub fn export_name(a: &ShapeArgs) -> Option<&'static str> {
+    match a.format {
+        Some(OutForm::Export(f)) => Some(f.name()),
+        _ => None,
+    }
+}
+
 /// The export text of a result when `--format` names an export format.
 pub fn export_of(r: &crate::cmd::coeffs::CoeffsResult, a: &ShapeArgs) -> Option<String> {
     match a.format {

@@ -1,4 +1,5 @@
 //! One module per subcommand; each has an `Args` struct and `run`.
+pub mod bands;
 pub mod bench;
 pub mod bench_irr;
 pub mod coeffs;

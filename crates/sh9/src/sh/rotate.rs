@@ -145,3 +145,23 @@ pub fn rotate(c: &ShN, r: &Mat3) -> ShN {
     }
     out
 }
+
+/// The same lighting in another frame ([`crate::frame::convert`] for any
+/// number of bands): l <= 2 through the nine-coefficient conversion (so the
+/// first nine are its bits), higher bands by [`rotate`] with the frame's
+/// (possibly improper) matrix.
+pub fn convert_frame(c: &ShN, from: crate::Frame, to: crate::Frame) -> ShN {
+    if from == to {
+        return c.clone();
+    }
+    let m = crate::frame::mat3_mul(
+        &to.from_probe(),
+        &crate::frame::transpose(&from.from_probe()),
+    );
+    let mut out = rotate(c, &m);
+    let nine = crate::frame::convert(&c.nine(), from, to);
+    for (o, v) in out.c.iter_mut().zip(nine.c.iter()) {
+        *o = *v;
+    }
+    out
+}
