@@ -33,7 +33,8 @@ export class App {
   /** Latest derived values (for the page and the tests). */
   effective: Float64Array = new Float64Array(27);
   shMap: Float32Array = new Float32Array(3 * IRR_W * IRR_H);
-  stats = { meanRel: 0, maxRel: 0, min: [0, 0, 0] };
+  /** Luminance |E_sh - E| over the total intensity Phi (as `sh9 compare`). */
+  stats = { mean: 0, max: 0, min: [0, 0, 0] };
   private frameQueued = false;
 
   get exposure(): number {
@@ -58,8 +59,8 @@ export class App {
     this.effective = Float64Array.from(rotateCoeffs(this.coeffs, this.yaw, this.pitch));
     this.shMap = shIrradianceMap(this.effective, IRR_W, IRR_H);
     if (this.exact) {
-      const s = errorStats(this.shMap, this.exact, IRR_W, IRR_H);
-      this.stats = { meanRel: s[0], maxRel: s[1], min: [s[2], s[3], s[4]] };
+      const s = errorStats(this.shMap, this.exact, IRR_W, IRR_H, this.effective);
+      this.stats = { mean: s[0], max: s[1], min: [s[2], s[3], s[4]] };
     }
     this.requestFrame();
   }

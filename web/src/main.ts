@@ -135,7 +135,7 @@ function refresh(): void {
   drawIrradiance(app.shMap, app.exact, app.exposure, tm, 0.1);
   const s = app.stats;
   $('irr-stats').textContent = app.exact
-    ? `nine-term vs exact: mean |ΔE| = ${fmtPercent(s.meanRel)} of the mean E, max = ${fmtPercent(s.maxRel)} of the peak E${rotated ? '' : ' (exact map updating…)'}`
+    ? `nine-term vs exact: mean |ΔE| = ${fmtPercent(s.mean)}, max = ${fmtPercent(s.max)} of the total intensity Φ (as sh9 compare)${rotated ? '' : ' (exact map updating…)'}`
     : '';
   ringing.update(app.effective);
   exporter.refresh();

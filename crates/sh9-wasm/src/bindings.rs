@@ -171,18 +171,20 @@ pub fn sh_irradiance_map(c: &[f64], w: usize, h: usize) -> Result<Vec<f32>, JsEr
     maps::sh_irradiance_map(&c, w, h).map_err(js_err)
 }
 
-/// `[mean_rel, max_rel, min_r, min_g, min_b]` of two irradiance maps
-/// ([`maps::error_stats`]).
+/// `[mean, max, min_r, min_g, min_b]` of two irradiance maps of the
+/// lighting `c` (27 numbers), normalised by its total intensity as
+/// `sh9 compare` does ([`maps::error_stats`]).
 #[wasm_bindgen(js_name = errorStats)]
-pub fn error_stats(sh: &[f32], exact: &[f32], w: usize, h: usize) -> Result<Vec<f64>, JsError> {
-    let s = maps::error_stats(sh, exact, w, h).map_err(js_err)?;
-    Ok(vec![
-        s.mean_rel,
-        s.max_rel,
-        s.min_sh[0],
-        s.min_sh[1],
-        s.min_sh[2],
-    ])
+pub fn error_stats(
+    sh: &[f32],
+    exact: &[f32],
+    w: usize,
+    h: usize,
+    c: &[f64],
+) -> Result<Vec<f64>, JsError> {
+    let c = coeffs_from(c).map_err(js_err)?;
+    let s = maps::error_stats(sh, exact, w, h, &c).map_err(js_err)?;
+    Ok(vec![s.mean, s.max, s.min_sh[0], s.min_sh[1], s.min_sh[2]])
 }
 
 /// RGBA8 preview of a linear RGB image times `scale` with the shader's

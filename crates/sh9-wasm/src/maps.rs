@@ -6,6 +6,7 @@
 use crate::envmap::EnvMap;
 use sh9::frame::{mat3_mul_vec, transpose, Mat3};
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
+use sh9::metrics;
 use sh9::ShCoeffs;
 
 /// Unit direction of texel `(x, y)` of a `w x h` latlong.
@@ -131,19 +132,30 @@ pub fn exact_irradiance_map(
     Ok(out)
 }
 
-/// How far the nine-term irradiance is from the exact one, over a `w x h`
-/// latlong pair of maps, in luminance and weighted by texel solid angle.
+/// How far the nine-term irradiance is from the exact one over a `w x h`
+/// latlong pair of maps: the luminance row of [`sh9::metrics`], the figures
+/// `sh9 compare` prints.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ErrorStats {
-    /// Mean |E_sh - E| over the sphere divided by the mean E.
-    pub mean_rel: f64,
-    /// Largest |E_sh - E| divided by the largest E.
-    pub max_rel: f64,
+    /// Solid-angle weighted mean |E_sh - E| over the sphere of normals,
+    /// divided by the total intensity Phi (see [`sh9::metrics`]).
+    pub mean: f64,
+    /// Largest |E_sh - E| divided by Phi.
+    pub max: f64,
     /// Smallest E_sh over the texels, per channel (negative = ringing).
     pub min_sh: [f64; 3],
 }
 
-pub fn error_stats(sh: &[f32], exact: &[f32], w: usize, h: usize) -> Result<ErrorStats, String> {
+/// [`ErrorStats`] of the nine-term map `sh` against the exact map `exact`
+/// (RGB `f32`, row 0 at the top) of the lighting `c`, whose L00 gives Phi
+/// ([`sh9::metrics::total_intensity`]; invariant under rotation).
+pub fn error_stats(
+    sh: &[f32],
+    exact: &[f32],
+    w: usize,
+    h: usize,
+    c: &ShCoeffs,
+) -> Result<ErrorStats, String> {
     if sh.len() != 3 * w * h || exact.len() != sh.len() {
         return Err(format!(
             "irradiance maps must both hold {} floats",
@@ -151,27 +163,22 @@ pub fn error_stats(sh: &[f32], exact: &[f32], w: usize, h: usize) -> Result<Erro
         ));
     }
     let ll = EnvLayout::new(LayoutKind::LatLong, w, h).map_err(|e| e.to_string())?;
-    let lum = |v: &[f32], i: usize| -> f64 { (0..3).map(|c| LUMA[c] * v[3 * i + c] as f64).sum() };
-    let (mut sum_err, mut sum_e, mut max_err, mut max_e) = (0.0, 0.0, 0.0f64, 0.0f64);
+    let rgb = |v: &[f32]| -> Vec<[f64; 3]> {
+        v.chunks_exact(3)
+            .map(|p| [f64::from(p[0]), f64::from(p[1]), f64::from(p[2])])
+            .collect()
+    };
+    let report = metrics::compare_maps(&rgb(sh), &rgb(exact), &ll, metrics::total_intensity(c))
+        .map_err(|e| e.to_string())?;
     let mut min_sh = [f64::INFINITY; 3];
-    for y in 0..h {
-        for x in 0..w {
-            let i = y * w + x;
-            let dw = ll.texel_solid_angle(x, y);
-            let (a, b) = (lum(sh, i), lum(exact, i));
-            sum_err += (a - b).abs() * dw;
-            sum_e += b * dw;
-            max_err = max_err.max((a - b).abs());
-            max_e = max_e.max(b);
-            for c in 0..3 {
-                min_sh[c] = min_sh[c].min(sh[3 * i + c] as f64);
-            }
+    for p in sh.chunks_exact(3) {
+        for c in 0..3 {
+            min_sh[c] = min_sh[c].min(f64::from(p[c]));
         }
     }
-    let div = |a: f64, b: f64| if b > 0.0 { a / b } else { 0.0 };
     Ok(ErrorStats {
-        mean_rel: div(sum_err, sum_e),
-        max_rel: div(max_err, max_e),
+        mean: report.luminance().mean,
+        max: report.luminance().max,
         min_sh,
     })
 }
@@ -228,8 +235,8 @@ mod tests {
                 ex[3 * i]
             );
         }
-        let s = error_stats(&sh, &ex, w, h).unwrap();
-        assert!(s.mean_rel < 1e-2 && s.min_sh[0] > 0.0, "{s:?}");
+        let s = error_stats(&sh, &ex, w, h, &c).unwrap();
+        assert!(s.mean < 1e-2 && s.min_sh[0] > 0.0, "{s:?}");
     }
 
     #[test]
@@ -250,11 +257,48 @@ mod tests {
         }
     }
 
+    /// Largest |E_binned - E_reference| / Phi of the viewer's fast exact map
+    /// against the core's brute-force integral ([`sh9::reference`]).
+    fn binned_vs_reference(f: impl Fn([f64; 3]) -> f64) -> f64 {
+        let m = map_of(256, 128, f);
+        let (c, _) = m.project().unwrap();
+        let (w, h) = (64, 32);
+        let lights = bin_lights(&m, 64).unwrap();
+        let ex = exact_irradiance_map(&lights, &IDENTITY, w, h).unwrap();
+        let out = EnvLayout::new(LayoutKind::LatLong, w, h).unwrap();
+        let want = sh9::reference::reference_map(&m.view(), &m.layout, &out).unwrap();
+        let phi = metrics::total_intensity(&c)[0];
+        (0..w * h)
+            .map(|i| (f64::from(ex[3 * i]) - want[i][0]).abs() / phi)
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn binned_exact_map_matches_the_reference_on_smooth_and_sun_maps() {
+        // Binning 2x2 texels into one light moves each texel's light by at
+        // most half a cell (1.4 degrees); the kernel max(0, n.w) has slope
+        // <= 1, so |dE| <= 0.025 rad times the power of the lights that
+        // straddle the horizon of n. A smooth map spreads its power (measured
+        // 1.6e-5 of Phi); a sun puts it all in a few cells (measured 1.1e-3).
+        // The bounds are about 5x the measured values and below the 1% that
+        // bin_lights documents.
+        let smooth = binned_vs_reference(|d| 1.0 + 0.5 * d[1] + 0.25 * d[0] * d[2]);
+        let sun = binned_vs_reference(|d| {
+            let cos = (0.3 * d[0] + 0.8 * d[1] + 0.52 * d[2]) / 1.0004f64.sqrt();
+            0.2 + if cos > 0.999 { 500.0 } else { 0.0 }
+        });
+        assert!(smooth < 1e-4, "smooth map: {smooth:e} of Phi");
+        assert!(sun < 5e-3, "sun map: {sun:e} of Phi");
+        eprintln!("binned vs reference, max |dE| / Phi: smooth {smooth:e}, sun {sun:e}");
+    }
+
     #[test]
     fn error_stats_checks_sizes_and_finds_negatives() {
-        assert!(error_stats(&[0.0; 6], &[0.0; 3], 2, 1).is_err());
+        let mut c = ShCoeffs::zero();
+        c.c[0] = [1.0; 3];
+        assert!(error_stats(&[0.0; 6], &[0.0; 3], 2, 1, &c).is_err());
         let sh = [-1.0f32, 2.0, 3.0, 1.0, 1.0, 1.0];
-        let s = error_stats(&sh, &[1.0; 6], 2, 1).unwrap();
+        let s = error_stats(&sh, &[1.0; 6], 2, 1, &c).unwrap();
         assert_eq!(s.min_sh, [-1.0, 1.0, 1.0]);
     }
 }
