@@ -20,4 +20,6 @@ pub mod irradiance;
 pub mod no_gpu;
 #[cfg(feature = "gpu")]
 pub mod render;
+#[cfg(feature = "gpu")]
+pub mod render_anim;
 pub mod view;

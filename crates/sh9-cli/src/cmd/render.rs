@@ -26,6 +26,9 @@ const EXAMPLES: &str = "Examples:
   # linear float, transparent background:
   sh9 render --env probe.hdr --mesh m.glb --background transparent -o m.exr
   sh9 render --adapter list     # GPUs (and Mesa lavapipe/llvmpipe)
+  # 60 frames, the environment turning, relit on the GPU (f_0000.png ...):
+  sh9 render --env sky.hdr --mesh spot.obj --frames 60 -o f.png
+  sh9 render --env sky.hdr --frames 30 --animate sun --sun-size 3 -o s.png
 
 Lighting: coefficients of --env (projected), of --coeffs (a `sh9 coeffs --json`
 file), or zero with --only; --set changes single coefficients on top, then
@@ -125,6 +128,9 @@ pub struct RenderArgs {
     /// `list` to print them and exit. Default: the best one.
     #[arg(long, value_name = "list|INDEX|NAME")]
     pub adapter: Option<String>,
+
+    #[command(flatten)]
+    pub anim: crate::cmd::render_anim::AnimArgs,
 
     /// Output image: .png (8-bit sRGB, tone-mapped) or .exr (linear float).
     #[arg(short, long, value_name = "FILE", required_unless_present = "adapter")]
@@ -337,6 +343,10 @@ pub fn run(a: RenderArgs) -> Result<()> {
         }
     }
 
+    let schedule = match a.anim.frames {
+        Some(n) => Some(crate::cmd::render_anim::Schedule::new(&a.anim, n)?),
+        None => None,
+    };
     let lit = prepare_lighting(&a)?;
     let env_map = match &lit.env {
         Some(e) => {
@@ -396,6 +406,11 @@ pub fn run(a: RenderArgs) -> Result<()> {
     s.exposure = sh9_render::tonemap::exposure_from_ev(a.exposure as f32);
     s.tonemap = a.tonemap;
     s.output = kind;
+    if let (Some(schedule), Some(env)) = (&schedule, &lit.env) {
+        let n = crate::cmd::render_anim::run(schedule, &renderer, &uploaded, &mut s, env, &output)?;
+        eprintln!("wrote {n} frames {} on {adapter}", output.display());
+        return Ok(());
+    }
     let img = renderer.render(&uploaded, &s).map_err(runtime)?;
     img.save(&output).map_err(runtime)?;
     eprintln!(
