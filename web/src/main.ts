@@ -283,7 +283,8 @@ function wireControls(): void {
 async function initialMap(): Promise<void> {
   try {
     const r = await fetch('api/probe');
-    if (r.ok) {
+    // 204: `sh9 view` was started without a map.
+    if (r.status === 200) {
       const name = decodeURIComponent(r.headers.get('x-sh9-name') ?? 'probe');
       loadBytes(await r.arrayBuffer(), name);
       return;

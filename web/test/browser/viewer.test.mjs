@@ -120,6 +120,30 @@ after(async () => {
   }
 });
 
+describe('first load', () => {
+  // Regression (issue 16, point 10): the page requested /favicon.ico and
+  // the console logged a 404 on every load.
+  test('the page loads with no console error and no failed request', async () => {
+    const page = await browser.context.newPage();
+    const problems = [];
+    page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+    page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+    page.on('requestfailed', (r) => problems.push(`failed: ${r.url()}`));
+    page.on('response', (r) => { if (r.status() >= 400) problems.push(`${r.status()}: ${r.url()}`); });
+    try {
+      await page.goto(`${server.url}?present=readback`);
+      await waitReady(page);
+      // Late requests (the icon is fetched after load) have time to fail.
+      await page.waitForTimeout(500);
+      const icon = await page.evaluate(() => document.querySelector('link[rel=icon]')?.getAttribute('href'));
+      assert.ok(icon, 'the page names its icon');
+      assert.deepEqual(problems, []);
+    } finally {
+      await page.close();
+    }
+  });
+});
+
 describe('WebGPU path, and the shading of single coefficients on both back ends', () => {
   test('drop a real probe: the table shows what sh9 coeffs computes', async () => {
     const { page, logs } = await openPage(browser.context, server.url, { backend: 'webgpu' });

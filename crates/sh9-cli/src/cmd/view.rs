@@ -276,8 +276,16 @@ fn respond(head: &[String], site: &Site, addr: Option<SocketAddr>) -> (Response,
                 r.extra.push(("X-Sh9-Name", percent_encode(name)));
                 (r, head_only)
             }
+            // No map given: 204, not a 404 the browser would log as an
+            // error on every load (the page then shows its embedded map).
             None => (
-                Response::text(404, "Not Found", "no map was given to sh9 view"),
+                Response {
+                    status: 204,
+                    reason: "No Content",
+                    content_type: "text/plain; charset=utf-8",
+                    body: Vec::new(),
+                    extra: Vec::new(),
+                },
                 head_only,
             ),
         };
@@ -444,8 +452,9 @@ mod tests {
         assert!(s == 200 && b.is_empty());
         assert_eq!(req(a, "GET", "/nope.js").0, 404);
         assert_eq!(req(a, "POST", "/").0, 405);
-        // No map given: the page falls back to its embedded one.
-        assert_eq!(req(a, "GET", "/api/probe").0, 404);
+        // No map given: the page falls back to its embedded one. Regression
+        // (issue 16, point 10): a 404 here was a console error on each load.
+        assert_eq!(req(a, "GET", "/api/probe").0, 204);
     }
 
     #[test]
