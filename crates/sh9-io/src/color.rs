@@ -27,7 +27,7 @@ pub fn decode_srgb8(v: u8) -> f32 {
 }
 
 /// sRGB encoding of a linear value, clamped to [0, 1] (NaN gives 0).
-pub(crate) fn srgb_oetf(linear: f32) -> f32 {
+pub fn srgb_oetf(linear: f32) -> f32 {
     let l = if linear.is_nan() {
         0.0
     } else {
@@ -41,7 +41,7 @@ pub(crate) fn srgb_oetf(linear: f32) -> f32 {
 }
 
 /// Linear value of an sRGB-encoded value in [0, 1].
-pub(crate) fn srgb_eotf(e: f32) -> f32 {
+pub fn srgb_eotf(e: f32) -> f32 {
     if e <= 0.040_45 {
         e / 12.92
     } else {

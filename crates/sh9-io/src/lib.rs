@@ -30,7 +30,7 @@ mod atomic;
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 mod faces;
 
-pub use crate::color::{decode_srgb8, encode_srgb8, tonemap, ToneMap};
+pub use crate::color::{decode_srgb8, encode_srgb8, srgb_eotf, srgb_oetf, tonemap, ToneMap};
 pub use crate::embedded::{embedded_default, EMBEDDED_NAME};
 pub use crate::error::IoError;
 pub use crate::format::Format;

@@ -1,8 +1,10 @@
-//! Tone mapping and sRGB on the CPU. The operators are `sh9-io`'s
-//! ([`ToneMap`], [`tonemap`]); `tonemap()` and `srgb_encode()` in
+//! Tone mapping and sRGB on the CPU. The operators and the sRGB transfer
+//! are `sh9-io`'s, the one copy ([`ToneMap`], [`tonemap`], [`srgb_encode`],
+//! [`srgb_decode`], [`encode_srgb8`]); `tonemap()` and `srgb_encode()` in
 //! `shaders/sh9.wgsl` implement the same formulas on the GPU, and the tests
 //! compare GPU images against CPU references made with these functions.
 
+pub use sh9_io::{encode_srgb8, srgb_eotf as srgb_decode, srgb_oetf as srgb_encode};
 pub use sh9_io::{tonemap, ToneMap};
 
 /// Parses `linear`, `reinhard`, `aces` (also `aces-fit`, `acesfit`).
@@ -22,31 +24,6 @@ pub fn tonemap_name(t: ToneMap) -> &'static str {
         ToneMap::Reinhard => "reinhard",
         ToneMap::AcesFit => "aces",
     }
-}
-
-/// sRGB encoding of a linear value in [0, 1] (clamped), as a float.
-pub fn srgb_encode(l: f32) -> f32 {
-    // NaN -> 0.
-    let l = if l.is_nan() { 0.0 } else { l.clamp(0.0, 1.0) };
-    if l <= 0.003_130_8 {
-        12.92 * l
-    } else {
-        1.055 * l.powf(1.0 / 2.4) - 0.055
-    }
-}
-
-/// Linear value of an sRGB-encoded value in [0, 1].
-pub fn srgb_decode(e: f32) -> f32 {
-    if e <= 0.040_45 {
-        e / 12.92
-    } else {
-        ((e + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-/// sRGB-encodes to 8 bits, rounding to nearest.
-pub fn encode_srgb8(l: f32) -> u8 {
-    (srgb_encode(l) * 255.0 + 0.5) as u8
 }
 
 /// The exposure multiplier of `ev` stops: `2^ev`.
@@ -71,9 +48,5 @@ mod tests {
             assert_eq!(encode_srgb8(srgb_decode(v as f32 / 255.0)), v);
         }
         assert_eq!(tonemap_from_name("ACES"), Some(ToneMap::AcesFit));
-        for v in 0..=255u8 {
-            let l = v as f32 / 255.0;
-            assert_eq!(encode_srgb8(l), sh9_io::encode_srgb8(l));
-        }
     }
 }
