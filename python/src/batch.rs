@@ -116,7 +116,7 @@ fn print_progress(
 /// `(coeffs or None, solid_angle_sum, layout, width, height, warnings,
 /// error or None, error_type or None)`.
 #[pyfunction]
-#[pyo3(signature = (paths, layout=None, frame="probe", exposure=1.0, sanitize=false, workers=None, progress=false))]
+#[pyo3(signature = (paths, layout=None, frame="probe", exposure=1.0, sanitize=false, workers=None, progress=false, max_pixels=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn _project_files<'py>(
     py: Python<'py>,
@@ -127,8 +127,9 @@ pub fn _project_files<'py>(
     sanitize: bool,
     workers: Option<usize>,
     progress: bool,
+    max_pixels: Option<u64>,
 ) -> PyResult<Vec<Bound<'py, PyTuple>>> {
-    let opts = Options::parse(layout, frame, exposure, sanitize)?;
+    let opts = Options::parse_limited(layout, frame, exposure, sanitize, max_pixels)?;
     if workers == Some(0) {
         return Err(Error::value("workers must be at least 1 (or None for all cores)").into());
     }

@@ -63,6 +63,25 @@ impl From<sh9_io::IoError> for Error {
     }
 }
 
+impl From<sh9_io::LoadError> for Error {
+    fn from(e: sh9_io::LoadError) -> Self {
+        match e {
+            sh9_io::LoadError::Io(io) => {
+                let hint = io
+                    .is_too_large()
+                    .then(|| crate::options::hint(sh9_io::env::Hint::MaxPixels))
+                    .flatten();
+                let mut err = Error::from(io);
+                if let Some(h) = hint {
+                    err.msg = format!("{}; {h}", err.msg);
+                }
+                err
+            }
+            other => Error::value(other.with_hint(crate::options::hint)),
+        }
+    }
+}
+
 impl From<Error> for PyErr {
     fn from(e: Error) -> Self {
         match e.kind {

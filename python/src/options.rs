@@ -1,41 +1,81 @@
-//! The options shared by every projecting call, with the CLI's rules
-//! (`sh9 coeffs`, crates/sh9-cli/src/input.rs): layout names and detection
-//! (a square image is a Debevec angular probe unless told otherwise), frame
-//! names, exposure, and the NaN/Inf / negative pixel policy.
+//! The options shared by every projecting call, parsed into the one loading
+//! API's options (`sh9_io::env`, the same code `sh9 coeffs` calls): layout
+//! and frame names, exposure, the pixel policy, the pixel limit. The policy
+//! itself lives in sh9-io; this file only words its hints as keywords.
 
 use crate::error::{Error, Result};
-use sh9::layout::{EnvLayout, LayoutKind};
+use sh9::layout::LayoutKind;
 use sh9::Frame;
+use sh9_io::env::{Hint, LoadOptions, PixelPolicy, Warning};
 use sh9_io::{Image, PixelReport};
 
 /// What the caller asked for, parsed and checked.
 #[derive(Clone, Copy, Debug)]
 pub struct Options {
-    pub layout: Option<LayoutKind>,
+    pub load: LoadOptions,
     pub frame: Frame,
-    pub exposure: f64,
-    pub sanitize: bool,
 }
 
 impl Options {
     pub fn parse(layout: Option<&str>, frame: &str, exposure: f64, sanitize: bool) -> Result<Self> {
-        if !exposure.is_finite() || exposure <= 0.0 {
-            return Err(Error::value(format!(
-                "exposure must be a positive number, got {exposure}"
-            )));
+        Self::parse_limited(layout, frame, exposure, sanitize, None)
+    }
+
+    /// With the `max_pixels` keyword (`None`: sh9-io's default limit).
+    pub fn parse_limited(
+        layout: Option<&str>,
+        frame: &str,
+        exposure: f64,
+        sanitize: bool,
+        max_pixels: Option<u64>,
+    ) -> Result<Self> {
+        sh9_io::env::check_exposure(exposure)?;
+        let mut limits = sh9_io::Limits::default();
+        if let Some(n) = max_pixels {
+            if n == 0 {
+                return Err(Error::value("max_pixels must be at least 1"));
+            }
+            limits.max_pixels = n;
         }
         Ok(Options {
-            layout: layout.map(parse_layout).transpose()?,
+            load: LoadOptions {
+                layout: layout.map(parse_layout).transpose()?,
+                exposure,
+                pixels: if sanitize {
+                    PixelPolicy::Sanitize
+                } else {
+                    PixelPolicy::Refuse
+                },
+                limits,
+            },
             frame: parse_frame(frame)?,
-            exposure,
-            sanitize,
         })
     }
 }
 
+/// The binding's words for a hint of sh9-io (keywords, not CLI flags).
+pub fn hint(h: Hint) -> Option<&'static str> {
+    Some(match h {
+        Hint::Layout => "pass layout=\"latlong\" (or another layout name)",
+        Hint::SanitizeNonFinite => "pass sanitize=True to replace them with 0",
+        Hint::SanitizeNegative => "sanitize=True clamps them to 0",
+        Hint::MaxPixels => "pass max_pixels= to raise the limit",
+        Hint::Exposure => "pass a smaller exposure",
+        _ => return None,
+    })
+}
+
+/// A warning of sh9-io with the binding's hint.
+pub fn warning_text(w: &Warning) -> String {
+    w.with_hint(hint)
+}
+
 pub fn parse_layout(s: &str) -> Result<LayoutKind> {
-    s.parse::<LayoutKind>()
-        .map_err(|e| Error::value(e.to_string()))
+    LayoutKind::from_name(s).ok_or_else(|| {
+        Error::value(format!(
+            "unknown layout '{s}' (expected latlong, angular, mirrorball, vcross, hcross or faces)"
+        ))
+    })
 }
 
 pub fn parse_frame(s: &str) -> Result<Frame> {
@@ -43,84 +83,37 @@ pub fn parse_frame(s: &str) -> Result<Frame> {
         .ok_or_else(|| Error::value(format!("unknown frame '{s}' (expected probe or threejs)")))
 }
 
-/// The layout of a `width x height` image: the one asked for, else the one
-/// the input forces (six faces), else detected from the aspect ratio exactly
-/// as `sh9 coeffs` does.
-pub fn resolve_layout(
-    name: &str,
-    asked: Option<LayoutKind>,
-    forced: Option<LayoutKind>,
-    width: usize,
-    height: usize,
-) -> Result<EnvLayout> {
-    let kind = match (asked, forced) {
-        (Some(k), Some(f)) if k != f => {
-            return Err(Error::value(format!(
-                "{name}: six faces are layout 'faces', not '{}'",
-                k.name()
-            )))
-        }
-        (Some(k), _) => k,
-        (None, Some(f)) => f,
-        (None, None) => LayoutKind::detect(width, height, LayoutKind::Angular).map_err(|e| {
-            let hint = match e {
-                sh9::Error::UnknownLayout { .. } => "; pass layout=",
-                _ => "",
-            };
-            Error::value(format!("{name}: {e}{hint}"))
-        })?,
-    };
-    EnvLayout::new(kind, width, height).map_err(|e| Error::value(format!("{name}: {e}")))
-}
+/// The layout of an in-memory array: sh9-io's rules and layout cache (its
+/// `LoadError` becomes the binding's `Error` through `?`).
+pub use sh9_io::env::resolve_layout;
 
-/// The CLI's pixel policy on a report of the image: NaN/Inf pixels are
-/// refused unless `sanitize`; negative pixels are a warning (clamped with
-/// `sanitize`). Returns whether the image must be sanitized.
+/// sh9-io's pixel policy on a report of an array: `Err` for NaN/Inf unless
+/// `sanitize`; returns whether the pixels must be sanitized.
 pub fn pixel_policy(
     name: &str,
     report: &PixelReport,
     sanitize: bool,
     warnings: &mut Vec<String>,
 ) -> Result<bool> {
-    if report.nonfinite > 0 && !sanitize {
-        let (x, y) = report.first_nonfinite.unwrap_or((0, 0));
-        return Err(Error::value(format!(
-            "{name}: {} pixel(s) are NaN or infinite, the first at x={x} y={y}; pass sanitize=True to replace them with 0",
-            report.nonfinite
-        )));
-    }
-    if sanitize && !report.is_clean() {
-        return Ok(true);
-    }
-    if report.negative > 0 {
-        let (x, y) = report.first_negative.unwrap_or((0, 0));
-        warnings.push(format!(
-            "{name}: {} pixel(s) have negative values (first at x={x} y={y}); kept as they are, sanitize=True clamps them to 0",
-            report.negative
-        ));
-    }
-    Ok(false)
+    let policy = if sanitize {
+        PixelPolicy::Sanitize
+    } else {
+        PixelPolicy::Refuse
+    };
+    let mut notes = Vec::new();
+    let fix = sh9_io::env::decide_pixel_policy(name, report, policy, &mut notes)?;
+    warnings.extend(notes.iter().map(warning_text));
+    Ok(fix)
 }
 
-/// Sanitizes an owned image (`sh9_io::sanitize`) and records what changed,
-/// with the CLI's wording.
+/// Sanitizes an owned image and records what changed (sh9-io's wording).
 pub fn sanitize_image(name: &str, image: &mut Image, warnings: &mut Vec<String>) {
-    warnings.extend(sh9_io::sanitize(image).sanitize_notes(name));
+    let mut notes = Vec::new();
+    sh9_io::env::sanitize_into(name, image, &mut notes);
+    warnings.extend(notes.iter().map(warning_text));
 }
 
-/// [`sh9_io::check_pixels`] on a borrowed buffer (no copy of the caller's
-/// array): the same counts, pixel by pixel, row-major.
+/// sh9-io's pixel scan on a borrowed buffer (no copy of the caller's array).
 pub fn scan_pixels(data: &[f32], width: usize) -> PixelReport {
-    let w = width.max(1);
-    let mut r = PixelReport::default();
-    for (i, px) in data.chunks_exact(3).enumerate() {
-        if px.iter().any(|v| !v.is_finite()) {
-            r.nonfinite += 1;
-            r.first_nonfinite.get_or_insert((i % w, i / w));
-        } else if px.iter().any(|&v| v < 0.0) {
-            r.negative += 1;
-            r.first_negative.get_or_insert((i % w, i / w));
-        }
-    }
-    r
+    sh9_io::env::scan_pixels(data, width)
 }

@@ -65,9 +65,16 @@ pub fn warn_all(py: Python<'_>, warnings: &[String]) -> PyResult<()> {
 /// from sRGB to linear; NaN/Inf are kept: ``project`` refuses them).
 /// Decoder notes become ``UserWarning``s. Raises ``OSError`` (or
 /// ``FileNotFoundError``) when the file cannot be read or decoded.
+/// ``max_pixels``: refuse images with more pixels than this before decoding
+/// (default 16384 x 8192, a 16k latlong).
 #[pyfunction]
-pub fn load<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
-    let d = py.detach(|| files::decode(&path))?;
+#[pyo3(signature = (path, max_pixels=None))]
+pub fn load<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    max_pixels: Option<u64>,
+) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
+    let d = py.detach(|| files::decode(&path, max_pixels))?;
     warn_all(py, &d.warnings)?;
     arrays::array_out(py, d.image.data, &[d.image.height, d.image.width, 3])
 }
@@ -158,9 +165,10 @@ fn project_slice_with<T>(
     let name = "image";
     let mut warnings = Vec::new();
     let report = scan_pixels(data, w);
-    let fix = pixel_policy(name, &report, opts.sanitize, &mut warnings)?;
-    let layout = resolve_layout(name, opts.layout, None, w, h)?;
-    let p = if fix || opts.exposure != 1.0 {
+    let sanitize = opts.load.pixels == sh9_io::PixelPolicy::Sanitize;
+    let fix = pixel_policy(name, &report, sanitize, &mut warnings)?;
+    let layout = resolve_layout(name, opts.load.layout, None, w, h)?;
+    let p = if fix || opts.load.exposure != 1.0 {
         let mut img = sh9_io::Image::from_data(w, h, data.to_vec()).ok_or_else(|| {
             Error::value(format!(
                 "internal: {w}x{h} image with {} floats",
@@ -170,9 +178,7 @@ fn project_slice_with<T>(
         if fix {
             sanitize_image(name, &mut img, &mut warnings);
         }
-        if opts.exposure != 1.0 {
-            img.scale(opts.exposure as f32);
-        }
+        sh9_io::env::apply_exposure(name, &mut img, opts.load.exposure)?;
         let view = ImageView::new(w, h, &img.data).map_err(Error::value)?;
         compute(&view, &layout, name)?
     } else {
@@ -195,9 +201,9 @@ fn project_slice_with<T>(
 /// decoded, ``ValueError`` for a size that fits no layout or NaN/Inf pixels.
 /// Decoder notes and negative-pixel notes become ``UserWarning``s. The GIL
 /// is released while loading and projecting. ``bands``: as for ``project``
-/// (``(N*N, 3)`` for N bands).
+/// (``(N*N, 3)`` for N bands). ``max_pixels``: as for ``load``.
 #[pyfunction]
-#[pyo3(signature = (path, layout=None, frame="probe", exposure=1.0, sanitize=false, bands=3))]
+#[pyo3(signature = (path, layout=None, frame="probe", exposure=1.0, sanitize=false, bands=3, max_pixels=None))]
 pub fn project_file<'py>(
     py: Python<'py>,
     path: PathBuf,
@@ -206,8 +212,9 @@ pub fn project_file<'py>(
     exposure: f64,
     sanitize: bool,
     bands: usize,
+    max_pixels: Option<u64>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let opts = Options::parse(layout, frame, exposure, sanitize)?;
+    let opts = Options::parse_limited(layout, frame, exposure, sanitize, max_pixels)?;
     if bands != 3 {
         let (input, c) = py.detach(|| -> Result<_> {
             let input = files::load_env(&path, &opts)?;

@@ -47,7 +47,26 @@ impl std::error::Error for CliError {}
 
 impl From<sh9_io::IoError> for CliError {
     fn from(e: sh9_io::IoError) -> Self {
-        CliError::Runtime(e.to_string())
+        let hint = e
+            .is_too_large()
+            .then(|| crate::input::hint(sh9_io::env::Hint::MaxPixels));
+        match hint.flatten() {
+            Some(h) => CliError::Runtime(format!("{e}; {h}")),
+            None => CliError::Runtime(e.to_string()),
+        }
+    }
+}
+
+impl From<sh9_io::LoadError> for CliError {
+    fn from(e: sh9_io::LoadError) -> Self {
+        use sh9_io::LoadError as L;
+        match e {
+            L::BadExposure { exposure } => CliError::Usage(format!(
+                "--exposure must be a positive number, got {exposure}"
+            )),
+            L::FacesLayout { .. } => CliError::Usage(e.to_string()),
+            _ => CliError::Runtime(e.with_hint(crate::input::hint)),
+        }
     }
 }
 

@@ -1,15 +1,54 @@
 //! Crash-safe output: write to a temporary file next to the target, fsync,
 //! then rename over it, so a reader never sees a half-written image and an
 //! error leaves nothing behind.
+//!
+//! Temporary files are named `.NAME.PID.N.sh9tmp` beside the destination
+//! `NAME` (hidden, with the writing process's id): one left by a killed run
+//! (SIGKILL, power loss) is recognisable and safe to delete. Every live one
+//! is registered, so a signal handler can remove them
+//! ([`remove_temporary_files`]) before the process exits.
 
 use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
 
 use crate::IoError;
 
 static COUNTER: AtomicU64 = AtomicU64::new(0);
+
+/// The temporary files being written now, and how many outputs this process
+/// has renamed into place. Renames happen under the lock, so a signal
+/// handler that takes it sees either a temporary file or a finished output.
+struct Registry {
+    pending: Vec<PathBuf>,
+    committed: usize,
+    closed: bool,
+}
+
+static REGISTRY: Mutex<Registry> = Mutex::new(Registry {
+    pending: Vec::new(),
+    committed: 0,
+    closed: false,
+});
+
+fn registry() -> std::sync::MutexGuard<'static, Registry> {
+    REGISTRY.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// Removes every temporary file this process is writing and stops new ones
+/// from being created or renamed into place; returns how many outputs were
+/// already complete. For a signal handler about to exit: the lock is kept
+/// closed, so no output appears after it returns.
+pub fn remove_temporary_files() -> usize {
+    let mut r = registry();
+    for p in r.pending.drain(..) {
+        let _ = fs::remove_file(p);
+    }
+    r.closed = true;
+    r.committed
+}
 
 /// The directory a path's file lives in (`.` for a bare file name).
 fn parent_dir(path: &Path) -> PathBuf {
@@ -27,10 +66,16 @@ struct TempGuard {
 
 impl Drop for TempGuard {
     fn drop(&mut self) {
+        let mut r = registry();
         if self.armed {
             let _ = fs::remove_file(&self.path);
         }
+        r.pending.retain(|p| p != &self.path);
     }
+}
+
+fn interrupted(file: &str) -> IoError {
+    IoError::write(file, "interrupted; nothing was written")
 }
 
 fn create_temp(dir: &Path, name: &str, file: &str) -> Result<(File, PathBuf), IoError> {
@@ -39,8 +84,15 @@ fn create_temp(dir: &Path, name: &str, file: &str) -> Result<(File, PathBuf), Io
     for _ in 0..64 {
         let n = COUNTER.fetch_add(1, Ordering::Relaxed);
         let tmp = dir.join(format!(".{name}.{pid}.{n}.sh9tmp"));
+        let mut r = registry();
+        if r.closed {
+            return Err(interrupted(file));
+        }
         match OpenOptions::new().write(true).create_new(true).open(&tmp) {
-            Ok(f) => return Ok((f, tmp)),
+            Ok(f) => {
+                r.pending.push(tmp.clone());
+                return Ok((f, tmp));
+            }
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => last = Some(e),
             Err(e) => return Err(dir_error(file, dir, &e)),
         }
@@ -78,9 +130,7 @@ pub fn write_atomic(
     f: impl FnOnce(&mut dyn Write) -> Result<(), IoError>,
 ) -> Result<(), IoError> {
     let file = path.display().to_string();
-    if path.is_dir() {
-        return Err(IoError::write(&file, "is a directory"));
-    }
+    crate::special::check_output(path, &[])?;
     let name = file_name(path, &file)?;
     let dir = parent_dir(path);
     let (tmp_file, tmp_path) = create_temp(&dir, &name, &file)?;
@@ -97,8 +147,15 @@ pub fn write_atomic(
         .sync_all()
         .map_err(|e| IoError::from_write(&file, &e))?;
     drop(tmp_file);
-    fs::rename(&guard.path, path).map_err(|e| IoError::from_write(&file, &e))?;
-    guard.armed = false;
+    {
+        let mut r = registry();
+        if r.closed {
+            return Err(interrupted(&file));
+        }
+        fs::rename(&guard.path, path).map_err(|e| IoError::from_write(&file, &e))?;
+        r.committed += 1;
+        guard.armed = false;
+    }
     // Make the rename itself durable where the platform allows it.
     #[cfg(unix)]
     if let Ok(d) = File::open(&dir) {
@@ -111,9 +168,7 @@ pub fn write_atomic(
 /// must exist and accept new files, and `path` must not be a directory.
 pub fn check_writable(path: &Path) -> Result<(), IoError> {
     let file = path.display().to_string();
-    if path.is_dir() {
-        return Err(IoError::write(&file, "is a directory"));
-    }
+    crate::special::check_output(path, &[])?;
     let name = file_name(path, &file)?;
     let dir = parent_dir(path);
     match fs::metadata(&dir) {

@@ -15,8 +15,29 @@ use crate::Format;
 pub enum IoError {
     /// The file does not exist.
     NotFound { file: String },
-    /// The file exists but could not be read (permission, a directory, I/O).
+    /// The file exists but could not be read (a directory, an unlistable
+    /// folder...).
     Unreadable { file: String, reason: String },
+    /// Reading failed in the operating system (permission, I/O error); the
+    /// `io::Error` is kept as [`std::error::Error::source`].
+    Read {
+        file: String,
+        source: std::io::Error,
+    },
+    /// Not a regular file (a FIFO, a device, a socket): refused before any
+    /// read, since reading one may block forever or never end.
+    NotRegular { file: String, kind: &'static str },
+    /// The file claims more pixels than the limit (checked before the
+    /// decoder allocates anything), or is larger than any image within the
+    /// limit can be. `width`/`height` are 0 when only the file size is known.
+    TooLarge {
+        file: String,
+        width: u64,
+        height: u64,
+        /// Bytes of the file when the refusal is by file size, else 0.
+        bytes: u64,
+        limit: u64,
+    },
     /// The file (or byte buffer) is empty.
     Empty { file: String },
     /// The content matches none of the formats sh9 reads.
@@ -42,8 +63,14 @@ pub enum IoError {
         detail: String,
     },
     /// The output cannot be written (bad extension, directory missing,
-    /// permission, disk full, invalid pixel buffer...).
+    /// invalid pixel buffer...).
     Write { file: String, reason: String },
+    /// Writing failed in the operating system (permission, disk full); the
+    /// `io::Error` is kept as [`std::error::Error::source`].
+    WriteFailed {
+        file: String,
+        source: std::io::Error,
+    },
 }
 
 impl IoError {
@@ -52,6 +79,10 @@ impl IoError {
         match self {
             IoError::NotFound { file }
             | IoError::Unreadable { file, .. }
+            | IoError::Read { file, .. }
+            | IoError::NotRegular { file, .. }
+            | IoError::TooLarge { file, .. }
+            | IoError::WriteFailed { file, .. }
             | IoError::Empty { file }
             | IoError::UnknownFormat { file }
             | IoError::Truncated { file, .. }
@@ -108,28 +139,44 @@ impl IoError {
             std::io::ErrorKind::NotFound => IoError::NotFound {
                 file: file.to_owned(),
             },
-            std::io::ErrorKind::PermissionDenied => IoError::Unreadable {
+            _ => IoError::Read {
                 file: file.to_owned(),
-                reason: "permission denied".to_owned(),
-            },
-            _ => IoError::Unreadable {
-                file: file.to_owned(),
-                reason: e.to_string(),
+                source: clone_io(e),
             },
         }
     }
 
+    /// Whether raising the pixel limit (`--max-pixels` and its equivalents)
+    /// would let this file through: front ends add their own hint.
+    pub fn is_too_large(&self) -> bool {
+        matches!(self, IoError::TooLarge { .. })
+    }
+
     /// Maps an `std::io::Error` met while writing `file`.
     pub(crate) fn from_write(file: &str, e: &std::io::Error) -> Self {
-        let reason = match e.kind() {
-            std::io::ErrorKind::NotFound => "directory does not exist".to_owned(),
-            std::io::ErrorKind::PermissionDenied => "permission denied".to_owned(),
-            _ => e.to_string(),
-        };
-        IoError::Write {
+        IoError::WriteFailed {
             file: file.to_owned(),
-            reason: format!("cannot write: {reason}"),
+            source: clone_io(e),
         }
+    }
+}
+
+/// An owned copy of an `io::Error` (kind and message; the OS code when there
+/// is one), for errors built from a borrowed one.
+fn clone_io(e: &std::io::Error) -> std::io::Error {
+    match e.raw_os_error() {
+        Some(code) => std::io::Error::from_raw_os_error(code),
+        None => std::io::Error::new(e.kind(), e.to_string()),
+    }
+}
+
+/// The words for an OS error in sh9's messages: short ones for the common
+/// kinds, the system's text otherwise.
+fn io_reason(e: &std::io::Error, writing: bool) -> String {
+    match e.kind() {
+        std::io::ErrorKind::NotFound if writing => "directory does not exist".to_owned(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".to_owned(),
+        _ => e.to_string(),
     }
 }
 
@@ -138,6 +185,26 @@ impl fmt::Display for IoError {
         let text = match self {
             IoError::NotFound { file } => format!("{file}: no such file"),
             IoError::Unreadable { file, reason } => format!("{file}: cannot read: {reason}"),
+            IoError::Read { file, source } => {
+                format!("{file}: cannot read: {}", io_reason(source, false))
+            }
+            IoError::NotRegular { file, kind } => {
+                format!("{file}: is a {kind}, not a regular file; sh9 reads only regular files")
+            }
+            IoError::TooLarge {
+                file,
+                width,
+                height,
+                bytes,
+                limit,
+            } => {
+                if *bytes > 0 {
+                    format!("{file}: file of {bytes} bytes is larger than any image within the limit of {limit} pixels")
+                } else {
+                    let n = u128::from(*width) * u128::from(*height);
+                    format!("{file}: image claims {width}x{height} = {n} pixels, more than the limit of {limit} pixels")
+                }
+            }
             IoError::Empty { file } => format!("{file}: empty file"),
             IoError::UnknownFormat { file } => format!(
                 "{file}: not an image sh9 can read (expected Radiance .hdr, OpenEXR, PFM, PNG or JPEG)"
@@ -159,6 +226,9 @@ impl fmt::Display for IoError {
                 detail,
             } => format!("{file}: unsupported {}: {detail}", format.long_name()),
             IoError::Write { file, reason } => format!("{file}: {reason}"),
+            IoError::WriteFailed { file, source } => {
+                format!("{file}: cannot write: {}", io_reason(source, true))
+            }
         };
         // One line, whatever a file name or an upstream message contains.
         let one_line: String = text
@@ -169,4 +239,11 @@ impl fmt::Display for IoError {
     }
 }
 
-impl std::error::Error for IoError {}
+impl std::error::Error for IoError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            IoError::Read { source, .. } | IoError::WriteFailed { source, .. } => Some(source),
+            _ => None,
+        }
+    }
+}

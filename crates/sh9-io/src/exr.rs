@@ -14,7 +14,7 @@ use exr::prelude::*;
 // The exr prelude exports its own `Result`; ours carries `IoError`.
 use std::result::Result;
 
-use crate::validate::check_dimensions;
+use crate::validate::{check_dimensions, Limits};
 use crate::{Format, Image, IoError};
 
 fn map_err(file: &str, e: exr::error::Error) -> IoError {
@@ -33,17 +33,13 @@ fn map_err(file: &str, e: exr::error::Error) -> IoError {
     }
 }
 
-pub(crate) fn decode(bytes: &[u8], file: &str) -> Result<(Image, Vec<String>), IoError> {
+pub(crate) fn decode(
+    bytes: &[u8],
+    file: &str,
+    limits: Limits,
+) -> Result<(Image, Vec<String>), IoError> {
     let fmt = Format::Exr;
-    // Check the header's sizes before the crate allocates anything for them.
-    let meta =
-        MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(|e| map_err(file, e))?;
-    let header = meta
-        .headers
-        .iter()
-        .find(|h| !h.deep)
-        .ok_or_else(|| IoError::unsupported(file, fmt, "only deep-data layers"))?;
-    check_dimensions(file, header.layer_size.0, header.layer_size.1)?;
+    check_headers(bytes, file, limits)?;
 
     let image = read()
         .no_deep_data()
@@ -56,7 +52,7 @@ pub(crate) fn decode(bytes: &[u8], file: &str) -> Result<(Image, Vec<String>), I
         .map_err(|e| map_err(file, e))?;
     let layer = image.layer_data;
     let (w, h) = (layer.size.0, layer.size.1);
-    check_dimensions(file, w, h)?;
+    check_dimensions(file, w, h, limits)?;
     let list = &layer.channel_data.list;
 
     let find = |name: &str| {
@@ -114,6 +110,40 @@ pub(crate) fn decode(bytes: &[u8], file: &str) -> Result<(Image, Vec<String>), I
         },
         warnings,
     ))
+}
+
+/// Checks every header's claimed size before the crate allocates anything
+/// for it (a 3.9 KB file may claim 16777216x16): each non-deep layer's data
+/// window against the pixel limit, and the samples the crate will hold for
+/// all its channels (it decodes every channel before we pick R, G, B)
+/// against the samples of a limit-sized RGB image plus one alpha.
+fn check_headers(bytes: &[u8], file: &str, limits: Limits) -> Result<(), IoError> {
+    let meta =
+        MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(|e| map_err(file, e))?;
+    let mut any = false;
+    for h in meta.headers.iter().filter(|h| !h.deep) {
+        any = true;
+        let (w, hh) = (h.layer_size.0, h.layer_size.1);
+        check_dimensions(file, w, hh, limits)?;
+        let channels = h.channels.list.len().max(1) as u128;
+        if (w as u128) * (hh as u128) * channels > 4 * u128::from(limits.max_pixels) {
+            return Err(IoError::TooLarge {
+                file: file.to_owned(),
+                width: w as u64 * channels as u64,
+                height: hh as u64,
+                bytes: 0,
+                limit: 4 * limits.max_pixels,
+            });
+        }
+    }
+    if !any {
+        return Err(IoError::unsupported(
+            file,
+            Format::Exr,
+            "only deep-data layers",
+        ));
+    }
+    Ok(())
 }
 
 fn encoding() -> Encoding {

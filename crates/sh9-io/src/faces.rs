@@ -2,7 +2,8 @@
 //! top to bottom (sh9's `faces` layout), shared by the CLI and the Python
 //! bindings.
 
-use crate::{load, Image, IoError};
+use crate::validate::Limits;
+use crate::{load_with, Image, IoError};
 use std::path::{Path, PathBuf};
 
 /// Face file stems in stacking order (also accepted: `posx`, `negx`, ...).
@@ -43,7 +44,18 @@ pub fn find_cube_faces(dir: &Path) -> Result<Vec<PathBuf>, IoError> {
 
 /// Loads six square faces of one size (paths in [`FACE_NAMES`] order) and
 /// stacks them top to bottom; returns the image and the decoders' warnings.
+/// Default limits.
 pub fn load_cube_faces(paths: &[PathBuf]) -> Result<(Image, Vec<String>), IoError> {
+    load_cube_faces_with(paths, Limits::default())
+}
+
+/// [`load_cube_faces`] within `limits` for the stacked image: each face may
+/// have a sixth of the pixels. Each face is appended as soon as it is
+/// decoded, so at most the stacked image and one face are held.
+pub fn load_cube_faces_with(
+    paths: &[PathBuf],
+    limits: Limits,
+) -> Result<(Image, Vec<String>), IoError> {
     if paths.len() != 6 {
         return Err(IoError::Dimensions {
             file: paths
@@ -53,41 +65,44 @@ pub fn load_cube_faces(paths: &[PathBuf]) -> Result<(Image, Vec<String>), IoErro
             detail: format!("a cube map needs 6 faces, got {}", paths.len()),
         });
     }
+    let face_limits = Limits {
+        max_pixels: limits.max_pixels / 6,
+    };
     let mut warnings = Vec::new();
-    let mut faces = Vec::with_capacity(6);
+    let mut data = Vec::new();
+    let mut first: Option<(&PathBuf, usize)> = None;
     for p in paths {
-        let loaded = load(p)?;
+        let loaded = load_with(p, face_limits)?;
         warnings.extend(loaded.warnings);
         let img = loaded.image;
+        let bad = |detail: String| IoError::Dimensions {
+            file: p.display().to_string(),
+            detail,
+        };
         if img.width != img.height {
-            return Err(IoError::Dimensions {
-                file: p.display().to_string(),
-                detail: format!(
-                    "cube face is {}x{}, faces must be square",
-                    img.width, img.height
-                ),
-            });
+            return Err(bad(format!(
+                "cube face is {}x{}, faces must be square",
+                img.width, img.height
+            )));
         }
-        faces.push((p, img));
-    }
-    let f = faces[0].1.width;
-    for (p, img) in &faces {
-        if img.width != f {
-            return Err(IoError::Dimensions {
-                file: p.display().to_string(),
-                detail: format!(
+        match first {
+            None => {
+                first = Some((p, img.width));
+                data.reserve_exact(6 * img.data.len());
+            }
+            Some((p0, f)) if img.width != f => {
+                return Err(bad(format!(
                     "cube face is {}x{} but {} is {f}x{f}; all six faces must have one size",
                     img.width,
                     img.height,
-                    faces[0].0.display()
-                ),
-            });
+                    p0.display()
+                )))
+            }
+            Some(_) => {}
         }
-    }
-    let mut data = Vec::with_capacity(6 * 3 * f * f);
-    for (_, img) in faces {
         data.extend_from_slice(&img.data);
     }
+    let f = first.map_or(0, |(_, f)| f);
     Ok((
         Image {
             width: f,

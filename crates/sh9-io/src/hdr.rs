@@ -24,7 +24,7 @@
 
 use std::io::Write;
 
-use crate::validate::check_dimensions;
+use crate::validate::{check_dimensions, Limits};
 use crate::{Format, Image, IoError};
 
 /// Headers longer than this are treated as corrupt (real ones are < 1 KiB).
@@ -36,10 +36,14 @@ pub(crate) fn decode(
     bytes: &[u8],
     file: &str,
     require_magic: bool,
+    limits: Limits,
 ) -> Result<(Image, Vec<String>), IoError> {
     let mut warnings = Vec::new();
     let header = parse_header(bytes, file, require_magic, &mut warnings)?;
     let (w, h) = (header.width, header.height);
+    // Before decode_pixels allocates: old-style run lengths let 139 KB claim
+    // 23168x11584 (3 GB decoded).
+    check_dimensions(file, w, h, limits)?;
     let mut img = decode_pixels(&bytes[header.data_start..], file, w, h, &mut warnings)?;
     if header.flip_y {
         img.flip_vertical();
@@ -49,7 +53,7 @@ pub(crate) fn decode(
     }
     if header.exposure != 1.0 {
         if header.exposure.is_finite() && header.exposure > 0.0 {
-            img.scale((1.0 / header.exposure) as f32);
+            apply_exposure(&mut img, header.exposure, file)?;
             warnings.push(format!(
                 "{file}: pixels divided by the header's EXPOSURE={} to recover radiance",
                 header.exposure
@@ -62,6 +66,34 @@ pub(crate) fn decode(
         }
     }
     Ok((img, warnings))
+}
+
+/// Divides by the header's EXPOSURE (Radiance: the pixels were multiplied by
+/// it). RGBE pixels are always finite, so a non-finite result is the
+/// header's doing and is refused as such (not reported later as NaN pixels).
+fn apply_exposure(img: &mut Image, exposure: f64, file: &str) -> Result<(), IoError> {
+    let scale = (1.0 / exposure) as f32;
+    if scale.is_finite() {
+        img.scale(scale);
+    }
+    let bad = if scale.is_finite() {
+        img.data
+            .chunks_exact(3)
+            .filter(|p| p.iter().any(|v| !v.is_finite()))
+            .count()
+    } else {
+        img.pixel_count()
+    };
+    if bad > 0 {
+        return Err(IoError::corrupt(
+            file,
+            Format::Hdr,
+            format!(
+                "the header's EXPOSURE={exposure} makes {bad} pixel(s) non-finite when divided out"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 struct Header {
@@ -191,7 +223,12 @@ fn finish_header(
         }
         _ => return Err(bad()),
     };
-    check_dimensions(file, width, height)?;
+    if width == 0 || height == 0 {
+        return Err(IoError::dimensions(
+            file,
+            format!("image has zero size ({width}x{height})"),
+        ));
+    }
     Ok(Header {
         width,
         height,

@@ -11,7 +11,7 @@ use image::{
 };
 
 use crate::color::{decode_srgb8, srgb_eotf};
-use crate::validate::{check_dimensions, MAX_PIXELS};
+use crate::validate::{check_dimensions, Limits as Budget};
 use crate::{Format, Image, IoError};
 
 /// JPEG quality for previews.
@@ -46,10 +46,11 @@ pub(crate) fn decode(
     bytes: &[u8],
     file: &str,
     fmt: Format,
+    limits: Budget,
 ) -> Result<(Image, Vec<String>), IoError> {
     let (image, bits, mut warnings) = match fmt {
-        Format::Jpeg => decode_jpeg(bytes, file)?,
-        _ => decode_png(bytes, file)?,
+        Format::Jpeg => decode_jpeg(bytes, file, limits)?,
+        _ => decode_png(bytes, file, limits)?,
     };
     warnings.push(format!(
         "{file}: {bits}-bit {} is display-referred (read as sRGB): LDR maps clip bright sources, so the coefficients underestimate them",
@@ -77,7 +78,11 @@ fn srgb8_to_linear(w: usize, h: usize, rgb: &[u8]) -> Image {
 /// Strict first, so that a cut-off file is an error; a complete file that
 /// only strict mode rejects (stray bytes between segments...) is decoded
 /// leniently, with a warning.
-fn decode_jpeg(bytes: &[u8], file: &str) -> Result<(Image, u32, Vec<String>), IoError> {
+fn decode_jpeg(
+    bytes: &[u8],
+    file: &str,
+    limits: Budget,
+) -> Result<(Image, u32, Vec<String>), IoError> {
     use zune_core::{bytestream::ZCursor, colorspace::ColorSpace, options::DecoderOptions};
     let fmt = Format::Jpeg;
     let run = |strict: bool| -> Result<(Image, u32), IoError> {
@@ -92,7 +97,7 @@ fn decode_jpeg(bytes: &[u8], file: &str) -> Result<(Image, u32, Vec<String>), Io
         let (w, h) = d
             .dimensions()
             .ok_or_else(|| IoError::corrupt(file, fmt, "no frame header"))?;
-        check_dimensions(file, w, h)?;
+        check_dimensions(file, w, h, limits)?;
         let px = d
             .decode()
             .map_err(|e| jpeg_err(file, bytes, &e.to_string()))?;
@@ -163,7 +168,11 @@ fn jpeg_err(file: &str, bytes: &[u8], msg: &str) -> IoError {
     }
 }
 
-fn decode_png(bytes: &[u8], file: &str) -> Result<(Image, u32, Vec<String>), IoError> {
+fn decode_png(
+    bytes: &[u8],
+    file: &str,
+    budget: Budget,
+) -> Result<(Image, u32, Vec<String>), IoError> {
     let fmt = Format::Png;
     // The png crate stops once the pixels are complete; a file cut inside
     // its final IEND chunk would otherwise pass as whole.
@@ -177,12 +186,12 @@ fn decode_png(bytes: &[u8], file: &str) -> Result<(Image, u32, Vec<String>), IoE
     }
     let mut reader = ImageReader::with_format(Cursor::new(bytes), ImageFormat::Png);
     let mut limits = Limits::default();
-    // Worst case we accept: MAX_PIXELS of 16-bit RGBA.
-    limits.max_alloc = Some(MAX_PIXELS as u64 * 8);
+    // Worst case we accept: the pixel limit of 16-bit RGBA.
+    limits.max_alloc = Some(budget.max_pixels.saturating_mul(8));
     reader.limits(limits);
     let decoder = reader.into_decoder().map_err(|e| map_err(file, fmt, e))?;
     let (w, h) = decoder.dimensions();
-    check_dimensions(file, w as usize, h as usize)?;
+    check_dimensions(file, w as usize, h as usize, budget)?;
     let dynimg = DynamicImage::from_decoder(decoder).map_err(|e| map_err(file, fmt, e))?;
     let (w, h) = (w as usize, h as usize);
     let bits = dynimg.color().bits_per_pixel() / u16::from(dynimg.color().channel_count());

@@ -6,14 +6,21 @@
 //! being only a fallback hint. Every error is an [`IoError`] whose message is
 //! one line naming the file; no input makes the decoders panic.
 //!
-//! Independent of the `sh9` math crate. Builds for `wasm32-unknown-unknown`:
-//! [`load_bytes`] and [`encode`] work there; the filesystem functions
-//! ([`load`], [`save`], [`write_atomic`]...) are only compiled for targets
-//! with a filesystem.
+//! [`env`] is the one way in for every front end: an environment map from a
+//! file, six faces, bytes or the embedded default, with size limits, the
+//! pixel policy, the exposure and the layout (from the `sh9` math crate,
+//! which has no I/O) applied in one order, and typed errors ([`LoadError`])
+//! whose hints each front end words itself.
+//!
+//! Builds for `wasm32-unknown-unknown`: [`load_bytes`], [`env`] with
+//! [`env::Source::Bytes`] and [`encode`] work there; the filesystem
+//! functions ([`load`], [`save`], [`write_atomic`]...) are only compiled for
+//! targets with a filesystem.
 #![forbid(unsafe_code)]
 
 mod color;
 mod embedded;
+pub mod env;
 mod error;
 mod exr;
 mod format;
@@ -29,21 +36,26 @@ mod validate;
 mod atomic;
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 mod faces;
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+mod special;
 
 pub use crate::color::{decode_srgb8, encode_srgb8, srgb_eotf, srgb_oetf, tonemap, ToneMap};
 pub use crate::embedded::{embedded_default, EMBEDDED_NAME};
+pub use crate::env::{load_env, LoadError, LoadOptions, LoadedEnv, PixelPolicy, Source};
 pub use crate::error::IoError;
 pub use crate::format::Format;
 pub use crate::image::Image;
-pub use crate::load::{load_bytes, Loaded};
+pub use crate::load::{load_bytes, load_bytes_with, Loaded};
 pub use crate::save::{encode, encode_rgba8_png, encode_rgba_f32_exr, output_format, SaveOptions};
-pub use crate::validate::{check_pixels, sanitize, PixelReport, MAX_PIXELS};
+pub use crate::validate::{check_pixels, sanitize, Limits, PixelReport, MAX_PIXELS};
 
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
-pub use crate::atomic::{check_writable, write_atomic};
+pub use crate::atomic::{check_writable, remove_temporary_files, write_atomic};
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
-pub use crate::faces::{find_cube_faces, load_cube_faces, FACE_NAMES};
+pub use crate::faces::{find_cube_faces, load_cube_faces, load_cube_faces_with, FACE_NAMES};
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
-pub use crate::load::load;
+pub use crate::load::{load, load_with};
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 pub use crate::save::{save, save_rgba8_png, save_rgba_f32_exr};
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+pub use crate::special::{check_output, file_identity, read_regular, special_kind};

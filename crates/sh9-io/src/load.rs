@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use crate::validate::Limits;
 use crate::{exr, hdr, ldr, pfm, Format, Image, IoError};
 
 /// A decoded image and what the decoder wants the user to know.
@@ -18,8 +19,16 @@ pub struct Loaded {
 
 /// Decodes an image held in memory. `name` (a file name or any label) is used
 /// in messages and, when the magic bytes say nothing, its extension is used
-/// as a hint. Works on every target, including wasm32.
+/// as a hint. Works on every target, including wasm32. Uses the default
+/// [`Limits`]; see [`load_bytes_with`].
 pub fn load_bytes(bytes: &[u8], name: &str) -> Result<Loaded, IoError> {
+    load_bytes_with(bytes, name, Limits::default())
+}
+
+/// [`load_bytes`] with an explicit size limit: a header claiming more than
+/// `limits.max_pixels` is refused ([`IoError::TooLarge`]) before the decoder
+/// allocates anything.
+pub fn load_bytes_with(bytes: &[u8], name: &str, limits: Limits) -> Result<Loaded, IoError> {
     if bytes.is_empty() {
         return Err(IoError::Empty {
             file: name.to_owned(),
@@ -40,10 +49,10 @@ pub fn load_bytes(bytes: &[u8], name: &str) -> Result<Loaded, IoError> {
         }
     };
     let (image, mut warnings) = match format {
-        Format::Hdr => hdr::decode(bytes, name, strict)?,
-        Format::Exr => exr::decode(bytes, name)?,
-        Format::Pfm => pfm::decode(bytes, name)?,
-        Format::Png | Format::Jpeg => ldr::decode(bytes, name, format)?,
+        Format::Hdr => hdr::decode(bytes, name, strict, limits)?,
+        Format::Exr => exr::decode(bytes, name, limits)?,
+        Format::Pfm => pfm::decode(bytes, name, limits)?,
+        Format::Png | Format::Jpeg => ldr::decode(bytes, name, format, limits)?,
     };
     if let Some(h) = hint {
         if h != format {
@@ -71,16 +80,18 @@ fn looks_like_headerless_hdr(bytes: &[u8]) -> bool {
 }
 
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
-/// Reads and decodes an image file (see [`load_bytes`]).
+/// Reads and decodes an image file (see [`load_bytes`]), default limits.
 pub fn load(path: &Path) -> Result<Loaded, IoError> {
+    load_with(path, Limits::default())
+}
+
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+/// Reads and decodes an image file with explicit limits. Only regular files
+/// are read (a FIFO or a device is refused before it is opened, so nothing
+/// blocks), and one larger than [`Limits::max_file_bytes`] is refused before
+/// it is read.
+pub fn load_with(path: &Path, limits: Limits) -> Result<Loaded, IoError> {
     let name = path.display().to_string();
-    let meta = std::fs::metadata(path).map_err(|e| IoError::from_read(&name, &e))?;
-    if meta.is_dir() {
-        return Err(IoError::Unreadable {
-            file: name,
-            reason: "is a directory".to_owned(),
-        });
-    }
-    let bytes = std::fs::read(path).map_err(|e| IoError::from_read(&name, &e))?;
-    load_bytes(&bytes, &name)
+    let bytes = crate::special::read_regular(path, &name, limits.max_file_bytes())?;
+    load_bytes_with(&bytes, &name, limits)
 }

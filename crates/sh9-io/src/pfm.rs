@@ -8,14 +8,18 @@
 
 use std::io::Write;
 
-use crate::validate::check_dimensions;
+use crate::validate::{check_dimensions, Limits};
 use crate::{Format, Image, IoError};
 
 /// Trailing bytes after the pixels that are tolerated (with a warning), e.g.
 /// a stray newline; more means the header and the data disagree.
 const TRAILING_SLACK: usize = 16;
 
-pub(crate) fn decode(bytes: &[u8], file: &str) -> Result<(Image, Vec<String>), IoError> {
+pub(crate) fn decode(
+    bytes: &[u8],
+    file: &str,
+    limits: Limits,
+) -> Result<(Image, Vec<String>), IoError> {
     let fmt = Format::Pfm;
     let mut warnings = Vec::new();
     let channels = match bytes.get(..2) {
@@ -65,7 +69,7 @@ pub(crate) fn decode(bytes: &[u8], file: &str) -> Result<(Image, Vec<String>), I
     if scale == 0.0 || !scale.is_finite() {
         return Err(bad("scale", &ss));
     }
-    check_dimensions(file, w, h)?;
+    check_dimensions(file, w, h, limits)?;
     let little = scale < 0.0;
     if scale.abs() != 1.0 {
         warnings.push(format!(

@@ -3,26 +3,62 @@
 
 use crate::{Image, IoError};
 
-/// Decoders refuse images with more pixels than this (2^28, i.e. 16384 x
-/// 16384; 3 GiB as `f32` RGB). Environment maps are far smaller; a header
-/// claiming more is either corrupt or hostile.
-pub const MAX_PIXELS: usize = 1 << 28;
+/// The default pixel limit of every decoder: 16384 x 8192 = 2^27 pixels,
+/// the largest real environment maps (a "16k" latlong). Decoded as `f32` RGB
+/// that is 2^27 * 12 B = 1.5 GiB. A header claiming more is refused before
+/// anything is allocated unless the caller raises [`Limits::max_pixels`].
+pub const MAX_PIXELS: usize = 16384 * 8192;
+
+/// How much a decoder may allocate, stated as the pixels of the decoded
+/// image (the decoders' other buffers are bounded by it: docs/robustness.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Limits {
+    /// Largest `width * height` accepted.
+    pub max_pixels: u64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_pixels: MAX_PIXELS as u64,
+        }
+    }
+}
+
+impl Limits {
+    /// The largest file that can hold an image within the limit: no format
+    /// sh9 reads stores more than 16 bytes a pixel before compression (RGBA
+    /// float), plus headers, so more than `32 * max_pixels + 64 MiB` bytes
+    /// is refused before it is read.
+    pub fn max_file_bytes(&self) -> u64 {
+        self.max_pixels.saturating_mul(32).saturating_add(64 << 20)
+    }
+}
 
 /// Checks header dimensions before anything is allocated.
-pub(crate) fn check_dimensions(file: &str, width: usize, height: usize) -> Result<(), IoError> {
+pub(crate) fn check_dimensions(
+    file: &str,
+    width: usize,
+    height: usize,
+    limits: Limits,
+) -> Result<(), IoError> {
     if width == 0 || height == 0 {
         return Err(IoError::dimensions(
             file,
             format!("image has zero size ({width}x{height})"),
         ));
     }
-    match width.checked_mul(height) {
-        Some(n) if n <= MAX_PIXELS => Ok(()),
-        _ => Err(IoError::dimensions(
-            file,
-            format!("image dimensions {width}x{height} are absurd (sh9 refuses more than {MAX_PIXELS} pixels)"),
-        )),
+    let n = (width as u128) * (height as u128);
+    if n > u128::from(limits.max_pixels) {
+        return Err(IoError::TooLarge {
+            file: file.to_owned(),
+            width: width as u64,
+            height: height as u64,
+            bytes: 0,
+            limit: limits.max_pixels,
+        });
     }
+    Ok(())
 }
 
 /// What [`check_pixels`] found (or [`sanitize`] changed). Counts are pixels,
@@ -47,9 +83,14 @@ impl PixelReport {
 /// Counts pixels with a NaN/infinite channel and pixels with a negative
 /// channel, without changing anything.
 pub fn check_pixels(img: &Image) -> PixelReport {
-    let w = img.width.max(1);
+    scan(&img.data, img.width)
+}
+
+/// [`check_pixels`] on a row-major RGB buffer with `width` pixels a row.
+pub(crate) fn scan(data: &[f32], width: usize) -> PixelReport {
+    let w = width.max(1);
     let mut report = PixelReport::default();
-    for (i, px) in img.data.chunks_exact(3).enumerate() {
+    for (i, px) in data.chunks_exact(3).enumerate() {
         let nonfinite = px.iter().any(|v| !v.is_finite());
         let negative = !nonfinite && px.iter().any(|&v| v < 0.0);
         record(&mut report, i, w, nonfinite, negative);

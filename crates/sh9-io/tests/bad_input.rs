@@ -179,7 +179,7 @@ fn absurd_dimensions_are_refused_before_allocating() {
         "huge.hdr",
     )
     .expect_error();
-    assert!(matches!(e, IoError::Dimensions { .. }), "{e}");
+    assert!(matches!(e, IoError::TooLarge { .. }), "{e}");
     assert!(assert_names_file(&e, "huge.hdr").contains("100000x100000"));
     let e = load_bytes(
         &hdr_with_resolution("-Y 18446744073709551615 +X 2", &[]),
@@ -187,19 +187,19 @@ fn absurd_dimensions_are_refused_before_allocating() {
     )
     .expect_error();
     assert!(
-        matches!(e, IoError::Dimensions { .. } | IoError::Corrupt { .. }),
+        matches!(e, IoError::TooLarge { .. } | IoError::Corrupt { .. }),
         "{e}"
     );
     let e = load_bytes(b"PF\n70000 70000\n-1.0\n\0\0\0\0", "huge.pfm").expect_error();
-    assert!(matches!(e, IoError::Dimensions { .. }), "{e}");
+    assert!(matches!(e, IoError::TooLarge { .. }), "{e}");
 }
 
 #[test]
 fn header_size_disagreeing_with_data() {
-    // Allowed size (2^28 pixels) but a few bytes of data: truncation, and no
-    // 3 GiB allocation on the way.
+    // Allowed size (2^27 pixels, the default limit) but a few bytes of data:
+    // truncation, and no 1.5 GiB allocation on the way.
     let e = load_bytes(
-        &hdr_with_resolution("-Y 16384 +X 16384", &[2, 2, 64, 0, 1, 2]),
+        &hdr_with_resolution("-Y 8192 +X 16384", &[2, 2, 64, 0, 1, 2]),
         "liar.hdr",
     )
     .expect_error();

@@ -36,14 +36,24 @@ pub struct JsEnvMap {
 #[wasm_bindgen(js_class = EnvMap)]
 impl JsEnvMap {
     /// Decodes a dropped file. `layout`: a layout name or undefined to
-    /// detect it; `sanitize`: replace NaN/Inf pixels instead of refusing.
+    /// detect it; `sanitize`: replace NaN/Inf pixels instead of refusing;
+    /// `max_pixels`: the pixel limit (undefined: sh9-io's default, 16384 x
+    /// 8192), checked against the header before decoding.
     pub fn decode(
         bytes: &[u8],
         name: &str,
         layout: Option<String>,
         sanitize: bool,
+        max_pixels: Option<f64>,
     ) -> Result<JsEnvMap, JsError> {
-        let opts = DecodeOptions { layout, sanitize };
+        let opts = DecodeOptions {
+            layout,
+            sanitize,
+            // A JS number: finite and >= 1 is a limit, anything else the default.
+            max_pixels: max_pixels
+                .filter(|n| n.is_finite() && *n >= 1.0)
+                .map(|n| n as u64),
+        };
         EnvMap::decode(bytes, name, &opts)
             .map(|inner| JsEnvMap { inner })
             .map_err(js_err)

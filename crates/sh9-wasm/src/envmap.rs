@@ -4,6 +4,7 @@
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
 use sh9::projection::project_detailed;
 use sh9::{ImageView, ShCoeffs};
+use sh9_io::env::{Hint, LoadOptions, PixelPolicy, Source};
 use sh9_io::Image;
 
 /// How to read a dropped file.
@@ -15,6 +16,9 @@ pub struct DecodeOptions {
     /// Replace NaN/Inf pixels by 0 and clamp negative ones instead of
     /// refusing the file (the CLI's `--sanitize`).
     pub sanitize: bool,
+    /// Refuse images with more pixels than this before decoding (`None`:
+    /// sh9-io's default, 16384 x 8192).
+    pub max_pixels: Option<u64>,
 }
 
 /// A decoded, validated environment map.
@@ -29,25 +33,45 @@ pub struct EnvMap {
 
 impl EnvMap {
     /// Decodes `bytes` (Radiance HDR, OpenEXR, PFM, PNG or JPEG, found from
-    /// the content) and picks the layout. Errors are one line naming `name`.
+    /// the content) and picks the layout, through sh9-io's one loading API.
+    /// Errors are one line naming `name`, with the viewer's hints.
     pub fn decode(bytes: &[u8], name: &str, opts: &DecodeOptions) -> Result<EnvMap, String> {
-        let loaded = sh9_io::load_bytes(bytes, name).map_err(|e| e.to_string())?;
-        let mut image = loaded.image;
-        let mut warnings = loaded.warnings;
-        pixel_policy(name, &mut image, opts.sanitize, &mut warnings)?;
-        let kind = match &opts.layout {
-            Some(s) => s.parse::<LayoutKind>().map_err(|e| e.to_string())?,
-            None => LayoutKind::detect(image.width, image.height, LayoutKind::Angular)
-                .map_err(|e| format!("{name}: {e}"))?,
+        let layout = match &opts.layout {
+            Some(s) => Some(LayoutKind::from_name(s).ok_or_else(|| {
+                format!("unknown layout '{s}' (expected latlong, angular, mirrorball, vcross, hcross or faces)")
+            })?),
+            None => None,
         };
-        let layout =
-            EnvLayout::new(kind, image.width, image.height).map_err(|e| format!("{name}: {e}"))?;
-        Ok(EnvMap {
-            name: name.to_owned(),
-            format: loaded.format.long_name().to_owned(),
-            image,
+        let mut limits = sh9_io::Limits::default();
+        if let Some(n) = opts.max_pixels {
+            limits.max_pixels = n.max(1);
+        }
+        let load = LoadOptions {
             layout,
-            warnings,
+            exposure: 1.0,
+            pixels: if opts.sanitize {
+                PixelPolicy::Sanitize
+            } else {
+                PixelPolicy::Refuse
+            },
+            limits,
+        };
+        let env = sh9_io::load_env(Source::Bytes { bytes, name }, &load).map_err(|e| {
+            let hint = match &e {
+                sh9_io::LoadError::Io(io) if io.is_too_large() => hint(Hint::MaxPixels),
+                _ => e.hint().and_then(hint),
+            };
+            match hint {
+                Some(h) => format!("{e}; {h}"),
+                None => e.to_string(),
+            }
+        })?;
+        Ok(EnvMap {
+            name: env.name,
+            format: env.format.map(|f| f.long_name()).unwrap_or("").to_owned(),
+            image: env.image,
+            layout: env.layout,
+            warnings: env.warnings.iter().map(|w| w.with_hint(hint)).collect(),
         })
     }
 
@@ -78,8 +102,7 @@ impl EnvMap {
     /// to another size of the same layout, e.g. a 2k latlong made from a 1k
     /// one for the benchmark.
     pub fn resampled(&self, width: usize, height: usize) -> Result<EnvMap, String> {
-        let layout =
-            EnvLayout::new(self.layout.kind(), width, height).map_err(|e| e.to_string())?;
+        let layout = EnvLayout::new(self.layout.kind(), width, height)?;
         Ok(EnvMap {
             name: format!("{} at {width}x{height}", self.name),
             format: self.format.clone(),
@@ -96,7 +119,7 @@ impl EnvMap {
     /// any layout appears where its coefficients say it is.
     pub fn display_latlong(&self, h: usize) -> Result<Vec<f32>, String> {
         let h = h.max(1);
-        let target = EnvLayout::new(LayoutKind::LatLong, 2 * h, h).map_err(|e| e.to_string())?;
+        let target = EnvLayout::new(LayoutKind::LatLong, 2 * h, h)?;
         let view = self.view();
         let mut out = Vec::with_capacity(8 * h * h);
         for y in 0..h {
@@ -110,32 +133,14 @@ impl EnvMap {
     }
 }
 
-/// The CLI's pixel policy (crates/sh9-cli/src/input.rs): NaN/Inf refused
-/// unless `sanitize`; negative pixels kept with a warning, clamped when
-/// sanitizing.
-fn pixel_policy(
-    name: &str,
-    image: &mut Image,
-    sanitize: bool,
-    warnings: &mut Vec<String>,
-) -> Result<(), String> {
-    let report = sh9_io::check_pixels(image);
-    if report.nonfinite > 0 && !sanitize {
-        let (x, y) = report.first_nonfinite.unwrap_or((0, 0));
-        return Err(format!(
-            "{name}: {} pixel(s) are NaN or infinite, the first at x={x} y={y}; tick 'replace NaN/Inf' to read it with them set to 0",
-            report.nonfinite
-        ));
-    }
-    if sanitize && !report.is_clean() {
-        warnings.extend(sh9_io::sanitize(image).sanitize_notes(name));
-    } else if report.negative > 0 {
-        warnings.push(format!(
-            "{name}: {} pixel(s) have negative values; kept as they are",
-            report.negative
-        ));
-    }
-    Ok(())
+/// The viewer's words for a hint of sh9-io (its controls, not CLI flags).
+fn hint(h: Hint) -> Option<&'static str> {
+    Some(match h {
+        Hint::Layout => "choose the layout in the menu",
+        Hint::SanitizeNonFinite => "tick 'replace NaN/Inf' to read it with them set to 0",
+        Hint::MaxPixels => "raise the viewer's pixel limit to read it",
+        _ => return None,
+    })
 }
 
 #[cfg(test)]

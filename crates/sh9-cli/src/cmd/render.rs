@@ -52,6 +52,11 @@ pub struct RenderArgs {
     #[arg(long, requires = "env")]
     pub sanitize: bool,
 
+    /// Refuse an --env image with more pixels than this, before decoding it.
+    #[arg(long, value_name = "N", default_value_t = sh9_io::MAX_PIXELS as u64,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_pixels: u64,
+
     /// Coefficients JSON written by `sh9 coeffs --json` (fields
     /// `coefficients`, 9 x 3, and `frame`), instead of projecting --env.
     #[arg(long, value_name = "JSON", conflicts_with = "only")]
@@ -238,7 +243,7 @@ fn load_env_map(path: &Option<PathBuf>, a: &RenderArgs) -> Result<EnvInput> {
     let args = EnvArgs {
         layout: a.layout,
         sanitize: a.sanitize,
-        exposure: 1.0,
+        max_pixels: a.max_pixels,
         ..Default::default()
     };
     load_env(path.as_deref(), &args)

@@ -1,0 +1,147 @@
+//! The NaN/Inf and negative-pixel policy, the one every front end applies:
+//! NaN/Inf pixels are refused unless the policy is [`PixelPolicy::Sanitize`]
+//! (then they become 0); negative pixels are kept with a warning, or clamped
+//! to 0 when sanitizing.
+
+use std::fmt;
+
+use super::error::{join_hint, Hint, LoadError};
+use crate::{Image, PixelReport};
+
+/// What to do with NaN/Inf and negative pixels.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PixelPolicy {
+    /// Refuse NaN/Inf pixels; keep negative ones (with a warning).
+    #[default]
+    Refuse,
+    /// Replace NaN/Inf and negative samples by 0 (reported as warnings).
+    Sanitize,
+}
+
+/// A note for the user about a loaded map (one line naming the file).
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Warning {
+    /// Said by the decoder (LDR clipping, EXPOSURE applied, extension
+    /// disagreeing with the content...).
+    Decoder(String),
+    /// Negative pixels kept as they are.
+    NegativePixels {
+        file: String,
+        count: usize,
+        first: (usize, usize),
+    },
+    /// What sanitizing changed.
+    Sanitized(String),
+}
+
+impl Warning {
+    /// What the user could change (the front end words it), if anything.
+    pub fn hint(&self) -> Option<Hint> {
+        match self {
+            Warning::NegativePixels { .. } => Some(Hint::SanitizeNegative),
+            _ => None,
+        }
+    }
+
+    /// The note followed by the front end's words for its hint.
+    pub fn with_hint(&self, words: impl Fn(Hint) -> Option<&'static str>) -> String {
+        join_hint(self.to_string(), self.hint().and_then(words))
+    }
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Warning::Decoder(s) | Warning::Sanitized(s) => f.write_str(s),
+            Warning::NegativePixels { file, count, first } => write!(
+                f,
+                "{file}: {count} pixel(s) have negative values (first at x={} y={}); kept as they are",
+                first.0, first.1
+            ),
+        }
+    }
+}
+
+/// [`crate::check_pixels`] on a borrowed row-major RGB buffer of `width`
+/// pixels a row (no copy of a caller's array).
+pub fn scan_pixels(data: &[f32], width: usize) -> PixelReport {
+    crate::validate::scan(data, width)
+}
+
+/// Applies the policy to a report of an image's pixels: `Err` for NaN/Inf
+/// under [`PixelPolicy::Refuse`]; otherwise whether the image must be
+/// sanitized ([`sanitize_into`]) and, when not, the negative-pixel warning.
+pub fn decide(
+    name: &str,
+    report: &PixelReport,
+    policy: PixelPolicy,
+    warnings: &mut Vec<Warning>,
+) -> Result<bool, LoadError> {
+    if report.nonfinite > 0 && policy == PixelPolicy::Refuse {
+        return Err(LoadError::NonFinitePixels {
+            file: name.to_owned(),
+            count: report.nonfinite,
+            first: report.first_nonfinite.unwrap_or((0, 0)),
+        });
+    }
+    if policy == PixelPolicy::Sanitize && !report.is_clean() {
+        return Ok(true);
+    }
+    if report.negative > 0 {
+        warnings.push(Warning::NegativePixels {
+            file: name.to_owned(),
+            count: report.negative,
+            first: report.first_negative.unwrap_or((0, 0)),
+        });
+    }
+    Ok(false)
+}
+
+/// Sanitizes an owned image and records what changed.
+pub fn sanitize_into(name: &str, image: &mut Image, warnings: &mut Vec<Warning>) {
+    let notes = crate::sanitize(image).sanitize_notes(name);
+    warnings.extend(notes.into_iter().map(Warning::Sanitized));
+}
+
+/// The whole policy on an owned image.
+pub fn apply(
+    name: &str,
+    image: &mut Image,
+    policy: PixelPolicy,
+    warnings: &mut Vec<Warning>,
+) -> Result<(), LoadError> {
+    let report = crate::check_pixels(image);
+    if decide(name, &report, policy, warnings)? {
+        sanitize_into(name, image, warnings);
+    }
+    Ok(())
+}
+
+/// Multiplies by `exposure` (after the policy, as every front end did) and
+/// refuses a factor that overflows pixels to infinity.
+pub fn apply_exposure(name: &str, image: &mut Image, exposure: f64) -> Result<(), LoadError> {
+    if exposure == 1.0 {
+        return Ok(());
+    }
+    check_exposure(exposure)?;
+    image.scale(exposure as f32);
+    let count = crate::validate::scan(&image.data, image.width).nonfinite;
+    if count > 0 || !(exposure as f32).is_finite() {
+        return Err(LoadError::ExposureOverflow {
+            file: name.to_owned(),
+            exposure,
+            count: count.max(1),
+        });
+    }
+    Ok(())
+}
+
+/// A valid exposure is a positive finite number.
+pub fn check_exposure(exposure: f64) -> Result<(), LoadError> {
+    if exposure.is_finite() && exposure > 0.0 {
+        Ok(())
+    } else {
+        Err(LoadError::BadExposure { exposure })
+    }
+}
