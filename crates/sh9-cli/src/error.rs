@@ -70,13 +70,4 @@ impl From<sh9_io::LoadError> for CliError {
     }
 }
 
-/// The CLI's wording of a core error: the message, plus the flag that
-/// fixes it where there is one.
-pub fn core_message(e: &sh9::Error) -> String {
-    match e {
-        sh9::Error::UnknownLayout { .. } => format!("{e}; pass --layout"),
-        _ => e.to_string(),
-    }
-}
-
 pub type Result<T> = std::result::Result<T, CliError>;

@@ -102,7 +102,8 @@ impl EnvMap {
     /// to another size of the same layout, e.g. a 2k latlong made from a 1k
     /// one for the benchmark.
     pub fn resampled(&self, width: usize, height: usize) -> Result<EnvMap, String> {
-        let layout = EnvLayout::new(self.layout.kind(), width, height)?;
+        let layout =
+            EnvLayout::new(self.layout.kind(), width, height).map_err(|e| e.to_string())?;
         Ok(EnvMap {
             name: format!("{} at {width}x{height}", self.name),
             format: self.format.clone(),
@@ -119,7 +120,7 @@ impl EnvMap {
     /// any layout appears where its coefficients say it is.
     pub fn display_latlong(&self, h: usize) -> Result<Vec<f32>, String> {
         let h = h.max(1);
-        let target = EnvLayout::new(LayoutKind::LatLong, 2 * h, h)?;
+        let target = EnvLayout::new(LayoutKind::LatLong, 2 * h, h).map_err(|e| e.to_string())?;
         let view = self.view();
         let mut out = Vec::with_capacity(8 * h * h);
         for y in 0..h {
