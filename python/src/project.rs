@@ -204,6 +204,7 @@ fn project_slice_with<T>(
 /// (``(N*N, 3)`` for N bands). ``max_pixels``: as for ``load``.
 #[pyfunction]
 #[pyo3(signature = (path, layout=None, frame="probe", exposure=1.0, sanitize=false, bands=3, max_pixels=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn project_file<'py>(
     py: Python<'py>,
     path: PathBuf,
