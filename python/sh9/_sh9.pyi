@@ -3,7 +3,7 @@ python/tools/stubgen.py from the signatures there and the Rust doc comments;
 do not edit by hand)."""
 
 from os import PathLike
-from typing import List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -246,6 +246,34 @@ def export(coeffs: _Array, format: str, frame: str = "probe", name: str = "coeff
     docs/conventions.md). ``name`` is written as the source (a file name);
     ``notes``: extra provenance lines written as comments or a ``notes``
     field. Returns the text, ending with a newline.
+    """
+    ...
+
+def fit(image: _Array, normals: Optional[_Array] = None, mask: Optional[_Array] = None, albedo: Union[float, Sequence[float], _Array, None] = None, *, circle: Optional[Tuple[float, float, float]] = None, fov: Optional[float] = None, rim: float = 1.0, robust: Union[bool, float, None] = None, regularize: Optional[float] = None, prior: Optional[_Array] = None, clip: Optional[float] = None, black: float = 0.0) -> Dict[str, Any]:
+    """Lighting from an image of a diffuse object of known shape: the nine
+    raw ``L_lm`` per channel by weighted least squares on
+    ``B = albedo / pi * sum A_l L_lm Y_lm(n)`` (docs/fit.md).
+
+    ``image``: ``(H, W, 3)`` linear radiance. ``normals``: ``(H, W, 3)``
+    signed unit normals (zero = no surface), the coefficients come out in
+    their frame; or ``None`` for a sphere image: ``circle=(x, y, r)`` in
+    pixels (default: the circle of ``mask`` or of the non-black pixels),
+    ``fov`` in degrees for a perspective camera (default orthographic),
+    ``rim`` pixels left out along the outline; the frame is then the
+    camera's (x right, y up, +z towards the camera). ``mask``: ``(H, W)``,
+    non-zero = use. ``albedo``: a number or ``(R, G, B)`` in (0, 1]; ``None``
+    fits the lighting of a white surface. ``robust``: the Huber threshold
+    ``k`` (``True`` = 1.345) for highlights and occluders. ``regularize``:
+    Tikhonov lambda toward ``prior`` ((9, 3), default zero). ``clip``:
+    pixels with a channel at or above it are left out; ``black``: pixels
+    with every channel at or below it are.
+
+    Returns a dict: ``coefficients`` and ``standard_errors`` (9, 3),
+    ``condition_number``, ``singular_values`` (9,), ``singular_vectors``
+    (9, 9; rows are combinations of L00..L22), ``residual_rms``,
+    ``relative_rms``, ``sigma`` (3,), ``used``, ``excluded`` (dict by
+    reason), ``solid_angle``, ``albedo_known``. Raises ``ValueError`` with
+    the CLI's one-line messages. The GIL is released during the fit.
     """
     ...
 

@@ -234,6 +234,24 @@ pub fn vectors<'py>(
     Ok((a, shape))
 }
 
+/// One number (for all three channels) or three (R, G, B): a Python
+/// number, a sequence or an array.
+pub fn rgb(py: Python<'_>, a: &Bound<'_, PyAny>, what: &str) -> PyResult<[f64; 3]> {
+    if let Ok(v) = a.extract::<f64>() {
+        return Ok([v; 3]);
+    }
+    let v = f64_array(py, a, what)?;
+    let data = v.readonly().as_slice()?.to_vec();
+    match (v.shape(), data.as_slice()) {
+        ([1], [g]) => Ok([*g; 3]),
+        ([3], [r, g, b]) => Ok([*r, *g, *b]),
+        (shape, _) => Err(Error::value(format!(
+            "{what} must be one number or three (R, G, B), got shape {shape:?}"
+        ))
+        .into()),
+    }
+}
+
 /// A `(9, 3)` float64 array of coefficients.
 pub fn coeffs_out<'py>(py: Python<'py>, c: &ShCoeffs) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     array_out(py, c.to_flat().to_vec(), &[9, 3])

@@ -14,6 +14,7 @@ mod batch;
 mod error;
 mod export;
 mod files;
+mod fit;
 mod lighting;
 mod options;
 mod project;
@@ -54,5 +55,6 @@ fn _sh9(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(bands::clamped_cosine_factors, m)?)?;
     m.add_function(wrap_pyfunction!(render::render_sphere, m)?)?;
     m.add_function(wrap_pyfunction!(export::export, m)?)?;
+    m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     Ok(())
 }

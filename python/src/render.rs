@@ -4,7 +4,7 @@
 use crate::arrays;
 use crate::error::Error;
 use crate::lighting::to_probe;
-use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -16,21 +16,7 @@ const DEFAULT_ALBEDO: f64 = 0.8;
 fn albedo_of(py: Python<'_>, a: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]> {
     let rgb = match a {
         None => [DEFAULT_ALBEDO; 3],
-        Some(a) if a.extract::<f64>().is_ok() => [a.extract::<f64>()?; 3],
-        Some(a) => {
-            let v = arrays::f64_array(py, a, "albedo")?;
-            let data = v.readonly().as_slice()?.to_vec();
-            match (v.shape(), data.as_slice()) {
-                ([1], [g]) => [*g; 3],
-                ([3], [r, g, b]) => [*r, *g, *b],
-                (shape, _) => {
-                    return Err(Error::value(format!(
-                        "albedo must be one number or three (R, G, B), got shape {shape:?}"
-                    ))
-                    .into())
-                }
-            }
-        }
+        Some(a) => arrays::rgb(py, a, "albedo")?,
     };
     if rgb.iter().any(|a| !a.is_finite() || *a < 0.0) {
         return Err(Error::value(format!("albedo must be finite and >= 0, got {rgb:?}")).into());

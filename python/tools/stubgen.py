@@ -19,7 +19,7 @@ python/tools/stubgen.py from the signatures there and the Rust doc comments;
 do not edit by hand)."""
 
 from os import PathLike
-from typing import List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -75,6 +75,14 @@ SIGNATURES = {
     "export": (
         "def export(coeffs: _Array, format: str, frame: str = \"probe\", "
         "name: str = \"coefficients\", notes: Sequence[str] = ()) -> str:"
+    ),
+    "fit": (
+        "def fit(image: _Array, normals: Optional[_Array] = None, mask: Optional[_Array] = None, "
+        "albedo: Union[float, Sequence[float], _Array, None] = None, *, "
+        "circle: Optional[Tuple[float, float, float]] = None, fov: Optional[float] = None, "
+        "rim: float = 1.0, robust: Union[bool, float, None] = None, "
+        "regularize: Optional[float] = None, prior: Optional[_Array] = None, "
+        "clip: Optional[float] = None, black: float = 0.0) -> Dict[str, Any]:"
     ),
     "render_sphere": (
         "def render_sphere(coeffs: _Array, size: int = 256, "
