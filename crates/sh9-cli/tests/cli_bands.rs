@@ -91,3 +91,51 @@ fn engine_formats_refuse_more_than_nine() {
         assert_eq!(code, 2, "{bad}: {err}");
     }
 }
+
+fn values(out: &str) -> Vec<f64> {
+    out.split_whitespace().map(|t| t.parse().unwrap()).collect()
+}
+
+/// `sh9 eval --bands`: A_3 = 0, so four bands give the irradiance of three
+/// (to rounding, 1e-12 relative) while the radiance changes; a coefficients
+/// JSON (nine values) is refused for N != 3.
+#[test]
+fn eval_with_bands() {
+    let p = probe();
+    let args = |b: &'static str, q: &'static str| {
+        let (code, out, err) = run(&[
+            "eval",
+            &p,
+            "--dir",
+            "0.3,0.8,-0.5",
+            "--bands",
+            b,
+            "--quantity",
+            q,
+        ]);
+        assert_eq!(code, 0, "{err}");
+        values(&out)
+    };
+    let (e3, e4) = (args("3", "irradiance"), args("4", "irradiance"));
+    for (a, b) in e3.iter().zip(e4.iter()) {
+        assert!((a - b).abs() <= 1e-12 * a.abs(), "{a} vs {b}");
+    }
+    let (r3, r4) = (args("3", "radiance"), args("4", "radiance"));
+    assert!(r3.iter().zip(r4.iter()).any(|(a, b)| (a - b).abs() > 1e-6));
+    let (_, json3, _) = run(&["coeffs", &p, "--json"]);
+    let dir = std::env::temp_dir().join(format!("sh9_bands_eval_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let jp = dir.join("c.json");
+    std::fs::write(&jp, json3).unwrap();
+    let (code, _, err) = run(&[
+        "eval",
+        jp.to_str().unwrap(),
+        "--dir",
+        "0,1,0",
+        "--bands",
+        "5",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("coefficients JSON"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -102,3 +102,32 @@ pub fn table_rows(nine: &sh9::ShCoeffs, c: Option<&ShN>) -> Vec<(String, [f64; 3
             .collect(),
     }
 }
+
+/// N-band coefficients of a map for `sh9 eval --bands N`, in `frame`
+/// (probe-frame directions are turned into `frame` by the caller's flag).
+/// A coefficients JSON holds nine values and is refused.
+pub fn map_coeffs(
+    path: Option<&std::path::Path>,
+    env: &crate::input::EnvArgs,
+    bands: usize,
+    frame: Frame,
+) -> Result<(ShN, Vec<String>)> {
+    if let Some(p) = path.filter(|p| !p.is_dir()) {
+        if sh9_io::Format::from_extension(p).is_none()
+            && p.extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("json"))
+        {
+            return Err(CliError::usage(format!(
+                "--bands {bands} evaluates an environment map; {} is a coefficients JSON of nine values",
+                p.display()
+            )));
+        }
+    }
+    let input = crate::input::load_env(path, env)?;
+    let c = sh::project(&input.view(), &input.layout, bands)
+        .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
+    Ok((
+        sh::rotate::convert_frame(&c, Frame::Probe, frame),
+        input.warnings,
+    ))
+}

@@ -49,6 +49,12 @@ pub struct EvalArgs {
     #[arg(long, value_enum, default_value = "irradiance")]
     pub quantity: Quantity,
 
+    /// Number of SH bands N of a map's projection (1 to 32, default 3):
+    /// irradiance with the exact A_l of every l, radiance sum L_lm Y_lm.
+    /// N != 3 needs a map (a coefficients JSON holds nine values).
+    #[arg(long, default_value_t = 3, value_name = "N", value_parser = crate::cmd::bands::parse_bands)]
+    pub bands: usize,
+
     /// Print a JSON array of {"dir": [x,y,z], "value": [r,g,b]} instead of lines.
     #[arg(long)]
     pub json: bool,
@@ -77,11 +83,33 @@ pub fn parse_dir(s: &str, what: &str) -> Result<[f64; 3]> {
 }
 
 pub fn run(a: EvalArgs) -> Result<()> {
-    let input = crate::coeffs_input::load_coeffs(a.input.as_deref(), &a.env)?;
-    for w in &input.warnings {
+    let high = if a.bands != 3 {
+        let (c, warnings) =
+            crate::cmd::bands::map_coeffs(a.input.as_deref(), &a.env, a.bands, a.frame)?;
+        for w in &warnings {
+            eprintln!("warning: {w}");
+        }
+        Some(c)
+    } else {
+        None
+    };
+    let (c, warnings) = match &high {
+        Some(h) => (h.nine(), Vec::new()),
+        None => {
+            let input = crate::coeffs_input::load_coeffs(a.input.as_deref(), &a.env)?;
+            (input.coeffs, input.warnings)
+        }
+    };
+    for w in &warnings {
         eprintln!("warning: {w}");
     }
-    let c = sh9::frame::convert(&input.coeffs, Frame::Probe, a.frame);
+    let c = if high.is_some() {
+        c
+    } else {
+        sh9::frame::convert(&c, Frame::Probe, a.frame)
+    };
+    let irr_high = high.as_ref().map(sh9::sh::irradiance::irradiance_coeffs);
+    let ev = std::cell::RefCell::new(sh9::sh::irradiance::Evaluator::new(a.bands));
     let mut dirs = Vec::new();
     for s in &a.dirs {
         dirs.push(parse_dir(s, "--dir")?);
@@ -95,9 +123,11 @@ pub fn run(a: EvalArgs) -> Result<()> {
             dirs.push(parse_dir(&line, &format!("stdin line {}", k + 1))?);
         }
     }
-    let eval = |d: [f64; 3]| match a.quantity {
-        Quantity::Irradiance => sh9::irradiance(&c, d),
-        Quantity::Radiance => c.radiance(d),
+    let eval = |d: [f64; 3]| match (a.quantity, &high, &irr_high) {
+        (Quantity::Irradiance, _, Some(e)) => ev.borrow_mut().eval(e, d),
+        (Quantity::Radiance, Some(h), _) => ev.borrow_mut().eval(h, d),
+        (Quantity::Irradiance, _, _) => sh9::irradiance(&c, d),
+        (Quantity::Radiance, _, _) => c.radiance(d),
     };
     let mut out = std::io::stdout().lock();
     if a.json {
