@@ -10,6 +10,7 @@ mod input;
 mod num;
 mod output;
 mod progress;
+mod server;
 
 use clap::{Parser, Subcommand};
 

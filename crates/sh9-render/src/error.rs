@@ -2,6 +2,8 @@
 //! a device error — comes back as a [`RenderError`]; nothing panics on bad
 //! input.
 
+use crate::limits::Limit;
+use crate::refs::Refusal;
 use std::fmt;
 
 /// How to get a GPU adapter on a machine without one (Debian/Ubuntu).
@@ -25,6 +27,23 @@ pub enum RenderError {
     Gpu(String),
     /// A scene file could not be read or parsed (`file`, reason).
     Scene { file: String, reason: String },
+    /// A mesh goes beyond one of its [`crate::MeshLimits`]: `what` (the mesh
+    /// file, a buffer, a texture, ...) needs `needed` of `limit`, more than
+    /// `max`. Raised before the allocation it would need.
+    MeshLimit {
+        file: String,
+        what: String,
+        limit: Limit,
+        needed: u64,
+        max: u64,
+    },
+    /// A mesh refers to a file (`reference`, as written in the mesh) that it
+    /// may not read.
+    MeshReference {
+        file: String,
+        reference: String,
+        refusal: Refusal,
+    },
     /// The scene holds no triangle to draw.
     EmptyScene(String),
     /// A texture image could not be read or decoded.
@@ -71,6 +90,29 @@ impl fmt::Display for RenderError {
             RenderError::Device(m) => write!(f, "could not create a GPU device: {m}"),
             RenderError::Gpu(m) => write!(f, "GPU error: {m}"),
             RenderError::Scene { file, reason } => write!(f, "{file}: {reason}"),
+            RenderError::MeshLimit {
+                file,
+                what,
+                limit,
+                needed,
+                max,
+            } => {
+                let unit = limit.unit();
+                let needed = if *needed == u64::MAX {
+                    "more than 2^64".to_string()
+                } else {
+                    needed.to_string()
+                };
+                write!(
+                    f,
+                    "{file}: {what} needs {needed} {unit}, above the limit of {max} {unit}"
+                )
+            }
+            RenderError::MeshReference {
+                file,
+                reference,
+                refusal,
+            } => write!(f, "{file}: refers to '{reference}': {refusal}"),
             RenderError::EmptyScene(m) => write!(f, "nothing to render: {m}"),
             RenderError::Texture { file, reason } => write!(f, "texture {file}: {reason}"),
             RenderError::Invalid(m) => write!(f, "{m}"),

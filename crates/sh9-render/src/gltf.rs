@@ -11,101 +11,120 @@
 //! KHR_texture_transform are ignored: the surface is
 //! Lambertian with the base colour as albedo.
 //!
-//! Failures: a file that does not parse or validate, or missing buffer data,
-//! is an error; an image that cannot be read or decoded is a warning, and
+//! Failures: a file that does not parse or validate, missing buffer data, a
+//! range or accessor type the readers cannot use ([`crate::gltf_check`]), a
+//! node that is its own ancestor, a file outside the limits of
+//! [`MeshLimits`] or a reference its path policy refuses ([`crate::refs`])
+//! is an error; an image that cannot be found or decoded is a warning, and
 //! the material falls back to its `baseColorFactor`. Non-triangle
 //! primitives (points, lines, strips) are skipped with a warning.
 
 use crate::error::RenderError;
+use crate::gltf_data::{self, Folder};
+use crate::limits::{Budget, MeshLimits};
 use crate::math::{self, Mat4};
 use crate::mesh::{DrawItem, Material, Mesh, Scene, TextureImage, Vertex, Wrap};
+use crate::refs;
 use std::collections::HashMap;
 use std::path::Path;
 
+/// Loads a `.gltf` or `.glb` file within the default [`MeshLimits`].
 pub fn load_gltf(path: &Path) -> Result<Scene, RenderError> {
-    let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| RenderError::scene(&file, e))?;
-    let base = path.parent().unwrap_or(Path::new("."));
-    load_gltf_bytes(&bytes, Some(base), &file)
+    load_gltf_with(path, &MeshLimits::default())
 }
 
-/// Loads from bytes; external URIs are resolved against `base` (none: only
-/// embedded data works).
+/// Loads a `.gltf` or `.glb` file within `limits`; external buffers and
+/// images are read from the file's folder under the path policy of
+/// [`crate::refs`].
+pub fn load_gltf_with(path: &Path, limits: &MeshLimits) -> Result<Scene, RenderError> {
+    let file = path.display().to_string();
+    let mut budget = Budget::new(limits, &file);
+    let bytes = refs::read_file(path, "the file", &mut budget)
+        .map_err(|e| e.into_file_error(&file))?;
+    let folder = path.parent().unwrap_or(Path::new("."));
+    load(&bytes, Some(folder), &mut budget)
+}
+
+/// Loads from bytes within the default [`MeshLimits`]; external URIs are
+/// resolved against `base` (none: only embedded data works).
 pub fn load_gltf_bytes(
     bytes: &[u8],
     base: Option<&Path>,
     file: &str,
 ) -> Result<Scene, RenderError> {
+    load_gltf_bytes_with(bytes, base, file, &MeshLimits::default())
+}
+
+/// Loads from bytes within `limits` (the bytes themselves count towards
+/// [`MeshLimits::max_bytes`]); `file` names the source in messages.
+pub fn load_gltf_bytes_with(
+    bytes: &[u8],
+    base: Option<&Path>,
+    file: &str,
+    limits: &MeshLimits,
+) -> Result<Scene, RenderError> {
+    let mut budget = Budget::new(limits, file);
+    budget.take_bytes(bytes.len() as u64, "the file")?;
+    load(bytes, base, &mut budget)
+}
+
+fn load(bytes: &[u8], folder: Folder, budget: &mut Budget) -> Result<Scene, RenderError> {
+    let file = budget.file.clone();
     let (document, blob) =
-        parse(bytes).map_err(|e| RenderError::scene(file, format!("malformed glTF: {e}")))?;
-    let buffers = gltf::import_buffers(&document, base, blob)
-        .map_err(|e| RenderError::scene(file, format!("glTF buffer data: {e}")))?;
+        parse(bytes).map_err(|e| RenderError::scene(&file, format!("malformed glTF: {e}")))?;
+    let buffers = gltf_data::load_buffers(document.as_json(), blob, folder, budget)?;
     let mut loader = Loader {
-        file,
-        base,
+        file: &file,
+        folder,
         buffers: &buffers,
+        budget,
         scene: Scene::default(),
         images: HashMap::new(),
         textures: HashMap::new(),
         materials: HashMap::new(),
         meshes: HashMap::new(),
     };
-    let roots: Vec<gltf::Node> = match document
-        .default_scene()
-        .or_else(|| document.scenes().next())
-    {
-        Some(s) => s.nodes().collect(),
-        None => {
-            let mut is_child = vec![false; document.nodes().len()];
-            for n in document.nodes() {
-                for c in n.children() {
-                    is_child[c.index()] = true;
-                }
-            }
-            document.nodes().filter(|n| !is_child[n.index()]).collect()
-        }
-    };
-    // The accessor readers slice buffer data by the file's offsets; a file
-    // whose views lie outside its buffers must be an error, not a panic.
+    // The accessor readers slice buffer data by the file's offsets, all
+    // checked by gltf_check; a panic left in the gltf crate is still an
+    // error, not an abort.
     let walked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        for node in roots {
-            loader.node(&node, &math::IDENTITY4, 0)?;
-        }
+        loader.walk(&document)?;
         Ok::<_, RenderError>(loader.scene)
     }));
     let scene = walked.unwrap_or_else(|_| {
         Err(RenderError::scene(
-            file,
-            "glTF data lies outside its buffers",
+            &file,
+            "glTF data the reader could not use",
         ))
     })?;
-    scene.validate(file)?;
+    scene.validate(&file)?;
     Ok(scene)
 }
 
-/// Parses and validates. gltf-json 1.4's validation indexes the POSITION
-/// accessor of every primitive without a bounds check (a panic on a bad
-/// index), so those indices are checked first; any other panic inside the
-/// parser is caught and reported as an error as a last line of defence.
+/// The nodes a scene starts from: the default scene's, else the first
+/// scene's, else every node that is nobody's child.
+fn roots(document: &gltf::Document) -> Vec<usize> {
+    if let Some(s) = document.default_scene().or_else(|| document.scenes().next()) {
+        return s.nodes().map(|n| n.index()).collect();
+    }
+    let mut is_child = vec![false; document.nodes().len()];
+    for n in document.nodes() {
+        for c in n.children() {
+            is_child[c.index()] = true;
+        }
+    }
+    (0..is_child.len()).filter(|&i| !is_child[i]).collect()
+}
+
+/// Parses, checks ranges and types ([`crate::gltf_check`]), then validates
+/// with the gltf crate (which indexes accessors unchecked, hence the order).
+/// Any other panic inside the parser is caught and reported as an error as
+/// a last line of defence.
 fn parse(bytes: &[u8]) -> Result<(gltf::Document, Option<Vec<u8>>), String> {
     let run = || -> Result<(gltf::Document, Option<Vec<u8>>), String> {
         let gltf::Gltf { document, blob } =
             gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| e.to_string())?;
-        let root = document.as_json();
-        for (mi, mesh) in root.meshes.iter().enumerate() {
-            for (pi, prim) in mesh.primitives.iter().enumerate() {
-                let accessors = prim.attributes.values().chain(prim.indices.as_ref());
-                for a in accessors {
-                    if a.value() >= root.accessors.len() {
-                        return Err(format!(
-                            "mesh {mi} primitive {pi} refers to accessor {} of {}",
-                            a.value(),
-                            root.accessors.len()
-                        ));
-                    }
-                }
-            }
-        }
+        crate::gltf_check::check(document.as_json())?;
         let document =
             gltf::Document::from_json(document.into_json()).map_err(|e| e.to_string())?;
         Ok((document, blob))
@@ -114,10 +133,18 @@ fn parse(bytes: &[u8]) -> Result<(gltf::Document, Option<Vec<u8>>), String> {
         .unwrap_or_else(|_| Err("the glTF parser failed on this file".to_string()))
 }
 
+/// One node on the walk's path: its index, world transform, next child.
+struct Frame {
+    node: usize,
+    world: Mat4,
+    next_child: usize,
+}
+
 struct Loader<'a> {
     file: &'a str,
-    base: Option<&'a Path>,
-    buffers: &'a [gltf::buffer::Data],
+    folder: Folder<'a>,
+    buffers: &'a [Vec<u8>],
+    budget: &'a mut Budget,
     scene: Scene,
     /// glTF image index -> decoded image (None: failed, warned once).
     images: HashMap<usize, Option<TextureImage>>,
@@ -137,86 +164,69 @@ fn wrap(m: gltf::texture::WrappingMode) -> Wrap {
     }
 }
 
-/// Converts decoded glTF image data to sRGB-encoded RGBA8.
-fn to_rgba8(d: &gltf::image::Data) -> Option<Vec<u8>> {
-    use gltf::image::Format as F;
-    let n = (d.width as usize) * (d.height as usize);
-    let (channels, bytes_per) = match d.format {
-        F::R8 => (1, 1),
-        F::R8G8 => (2, 1),
-        F::R8G8B8 => (3, 1),
-        F::R8G8B8A8 => (4, 1),
-        F::R16 => (1, 2),
-        F::R16G16 => (2, 2),
-        F::R16G16B16 => (3, 2),
-        F::R16G16B16A16 => (4, 2),
-        F::R32G32B32FLOAT => (3, 4),
-        F::R32G32B32A32FLOAT => (4, 4),
-    };
-    if d.pixels.len() < n * channels * bytes_per {
-        return None;
-    }
-    let sample = |i: usize, c: usize| -> u8 {
-        let at = (i * channels + c) * bytes_per;
-        match bytes_per {
-            1 => d.pixels[at],
-            // 16-bit little-endian: keep the high byte.
-            2 => d.pixels[at + 1],
-            _ => {
-                let v = f32::from_le_bytes([
-                    d.pixels[at],
-                    d.pixels[at + 1],
-                    d.pixels[at + 2],
-                    d.pixels[at + 3],
-                ]);
-                crate::tonemap::encode_srgb8(v)
-            }
-        }
-    };
-    let mut out = Vec::with_capacity(n * 4);
-    for i in 0..n {
-        let px = match channels {
-            1 => {
-                let g = sample(i, 0);
-                [g, g, g, 255]
-            }
-            2 => {
-                let g = sample(i, 0);
-                [g, g, g, sample(i, 1)]
-            }
-            3 => [sample(i, 0), sample(i, 1), sample(i, 2), 255],
-            _ => [sample(i, 0), sample(i, 1), sample(i, 2), sample(i, 3)],
-        };
-        out.extend_from_slice(&px);
-    }
-    Some(out)
-}
-
 impl Loader<'_> {
-    fn node(&mut self, node: &gltf::Node, parent: &Mat4, depth: usize) -> Result<(), RenderError> {
-        if depth > 256 {
-            return Err(RenderError::scene(
-                self.file,
-                "node hierarchy deeper than 256 levels (a cycle?)",
-            ));
+    /// Walks the node hierarchy from the roots, depth first, without
+    /// recursion (a chain of a million nodes must not overflow the stack).
+    /// A node met again on its own path is a cycle; a node listed by
+    /// several parents is instantiated once per parent, each instance
+    /// counted against [`MeshLimits::max_instances`] so that a small file
+    /// listing the next node four times over twenty levels (4^20
+    /// instances) ends at the limit.
+    fn walk(&mut self, document: &gltf::Document) -> Result<(), RenderError> {
+        let nodes: Vec<gltf::Node> = document.nodes().collect();
+        let children: Vec<Vec<usize>> = nodes
+            .iter()
+            .map(|n| n.children().map(|c| c.index()).collect())
+            .collect();
+        let mut on_path = vec![false; nodes.len()];
+        let mut path: Vec<Frame> = Vec::new();
+        for root in roots(document) {
+            path.push(self.visit(&nodes[root], &math::IDENTITY4)?);
+            on_path[root] = true;
+            while let Some(top) = path.last_mut() {
+                let Some(&child) = children[top.node].get(top.next_child) else {
+                    on_path[top.node] = false;
+                    path.pop();
+                    continue;
+                };
+                top.next_child += 1;
+                if on_path[child] {
+                    return Err(RenderError::scene(
+                        self.file,
+                        format!("node {child} is its own ancestor (a cycle in the node hierarchy)"),
+                    ));
+                }
+                let world = top.world;
+                path.push(self.visit(&nodes[child], &world)?);
+                on_path[child] = true;
+            }
         }
+        Ok(())
+    }
+
+    /// One instance of `node` under `parent`: its draws, counted against
+    /// the limits.
+    fn visit(&mut self, node: &gltf::Node, parent: &Mat4) -> Result<Frame, RenderError> {
+        self.budget.take_instance()?;
         // glTF matrices are column-major: m[col][row].
         let local = node.transform().matrix();
         let local: Mat4 = std::array::from_fn(|r| std::array::from_fn(|c| f64::from(local[c][r])));
         let world = math::mul4(parent, &local);
         if let Some(mesh) = node.mesh() {
-            let ids = self.mesh(&mesh)?;
-            for id in ids {
+            for id in self.mesh(&mesh)? {
+                let triangles = self.scene.meshes[id].triangle_count() as u64;
+                self.budget.take_triangles(triangles)?;
                 self.scene.draws.push(DrawItem {
                     mesh: id,
                     transform: world,
                 });
             }
         }
-        for child in node.children() {
-            self.node(&child, &world, depth + 1)?;
-        }
-        Ok(())
+        Ok(Frame {
+            node: node.index(),
+            world,
+            next_child: 0,
+        })
     }
 
     fn mesh(&mut self, mesh: &gltf::Mesh) -> Result<Vec<usize>, RenderError> {
@@ -233,8 +243,10 @@ impl Loader<'_> {
                 ));
                 continue;
             }
-            let (material, set) = self.material(&prim.material());
-            let reader = prim.reader(|b| self.buffers.get(b.index()).map(|d| &d.0[..]));
+            let (material, set) = self.material(&prim.material())?;
+            let buffers = self.buffers;
+            let reader = prim.reader(|b| buffers.get(b.index()).map(|d| &d[..]));
+            self.claim_mesh_bytes(&prim, &what)?;
             let Some(positions) = reader.read_positions() else {
                 self.scene
                     .warnings
@@ -281,20 +293,36 @@ impl Loader<'_> {
         Ok(ids)
     }
 
+    /// Vertex (32 bytes) and index (4 bytes) memory of a primitive,
+    /// claimed from the budget before the readers collect it. Accessors
+    /// without a buffer view read as zeros, so their count alone could ask
+    /// for any size.
+    fn claim_mesh_bytes(&mut self, prim: &gltf::Primitive, what: &str) -> Result<(), RenderError> {
+        let vertices = prim
+            .get(&gltf::Semantic::Positions)
+            .map_or(0, |a| a.count() as u64);
+        let indices = prim.indices().map_or(vertices, |a| a.count() as u64);
+        let bytes = vertices.saturating_mul(32).saturating_add(indices.saturating_mul(4));
+        self.budget
+            .take_bytes(bytes, &format!("{what}'s vertex and index data"))
+    }
+
     /// Scene material for a glTF material, and the texture coordinate set
     /// its base colour texture reads.
-    fn material(&mut self, mat: &gltf::Material) -> (usize, u32) {
+    fn material(&mut self, mat: &gltf::Material) -> Result<(usize, u32), RenderError> {
         if let Some(&m) = self.materials.get(&mat.index()) {
-            return m;
+            return Ok(m);
         }
         let pbr = mat.pbr_metallic_roughness();
-        let mut set = 0;
-        let texture = pbr.base_color_texture().and_then(|info| {
-            set = info.tex_coord();
-            let tex = info.texture();
-            let sampler = tex.sampler();
-            self.texture(tex.source(), wrap(sampler.wrap_s()), wrap(sampler.wrap_t()))
-        });
+        let (texture, set) = match pbr.base_color_texture() {
+            Some(info) => {
+                let tex = info.texture();
+                let sampler = tex.sampler();
+                let t = self.texture(tex.source(), wrap(sampler.wrap_s()), wrap(sampler.wrap_t()))?;
+                (t, info.tex_coord())
+            }
+            None => (None, 0),
+        };
         let name = mat
             .name()
             .map(str::to_string)
@@ -309,55 +337,61 @@ impl Loader<'_> {
         });
         let r = (self.scene.materials.len() - 1, set);
         self.materials.insert(mat.index(), r);
-        r
+        Ok(r)
     }
 
-    fn texture(&mut self, image: gltf::Image, wrap_u: Wrap, wrap_v: Wrap) -> Option<usize> {
+    /// The scene texture of `image` with these wrap modes. An image that
+    /// cannot be found or decoded is a warning (`None`); one the path
+    /// policy refuses or beyond the budget is an error.
+    fn texture(
+        &mut self,
+        image: gltf::Image,
+        wrap_u: Wrap,
+        wrap_v: Wrap,
+    ) -> Result<Option<usize>, RenderError> {
         let key = (image.index(), wrap_u, wrap_v);
         if let Some(&t) = self.textures.get(&key) {
-            return Some(t);
+            return Ok(Some(t));
         }
         if !self.images.contains_key(&image.index()) {
-            let name = match image.source() {
-                gltf::image::Source::Uri { uri, .. } if !uri.starts_with("data:") => {
-                    uri.to_string()
-                }
-                _ => format!("image {}", image.index()),
-            };
-            let decoded = gltf::image::Data::from_source(image.source(), self.base, self.buffers)
-                .map_err(|e| e.to_string())
-                .and_then(|d| {
-                    to_rgba8(&d)
-                        .map(|rgba8| TextureImage {
-                            width: d.width,
-                            height: d.height,
-                            rgba8,
-                            wrap_u: Wrap::Repeat,
-                            wrap_v: Wrap::Repeat,
-                            name: name.clone(),
-                        })
-                        .ok_or_else(|| "image data shorter than its size".to_string())
-                });
-            let entry = match decoded {
-                Ok(t) if t.width > 0 && t.height > 0 => Some(t),
-                Ok(_) => {
-                    self.warn_texture(&name, "empty image");
-                    None
-                }
-                Err(e) => {
-                    self.warn_texture(&name, &e);
-                    None
-                }
-            };
+            let entry = self.decode_image(&image)?;
             self.images.insert(image.index(), entry);
         }
-        let mut t = self.images.get(&image.index())?.clone()?;
+        let Some(Some(mut t)) = self.images.get(&image.index()).cloned() else {
+            return Ok(None);
+        };
+        // Each (image, wrap) pair is its own copy on the GPU: counted again.
+        self.budget
+            .take_bytes(t.rgba8.len() as u64, &format!("texture {}", t.name))?;
         t.wrap_u = wrap_u;
         t.wrap_v = wrap_v;
         self.scene.textures.push(t);
         let id = self.scene.textures.len() - 1;
         self.textures.insert(key, id);
-        Some(id)
+        Ok(Some(id))
+    }
+
+    fn decode_image(&mut self, image: &gltf::Image) -> Result<Option<TextureImage>, RenderError> {
+        let name = match image.source() {
+            gltf::image::Source::Uri { uri, .. } if !uri.starts_with("data:") => uri.to_string(),
+            _ => format!("image {}", image.index()),
+        };
+        let bytes = match gltf_data::image_bytes(image, self.buffers, self.folder, self.budget)? {
+            Ok(b) => b,
+            Err(why) => {
+                self.warn_texture(&name, &why);
+                return Ok(None);
+            }
+        };
+        match TextureImage::decode_limited(&bytes, &name, self.budget.bytes_left()) {
+            Ok(t) => Ok(Some(t)),
+            Err(e @ RenderError::MeshLimit { .. }) => Err(e),
+            Err(RenderError::Texture { reason, .. }) => {
+                self.warn_texture(&name, &reason);
+                Ok(None)
+            }
+            Err(e) => Err(e),
+        }
     }
 
     fn warn_texture(&mut self, name: &str, why: &str) {

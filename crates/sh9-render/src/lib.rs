@@ -33,12 +33,16 @@ pub mod cpu_ref;
 pub mod dynamic;
 pub mod error;
 pub mod gltf;
+mod gltf_check;
+mod gltf_data;
 pub mod gpu;
 pub mod headless;
+pub mod limits;
 pub mod math;
 pub mod mesh;
 pub mod obj;
 pub mod output;
+pub mod refs;
 pub mod pipeline;
 pub mod project;
 pub mod render;
@@ -53,13 +57,15 @@ pub use camera::{Camera, OrbitCamera};
 pub use error::RenderError;
 pub use gpu::{list_adapters, AdapterChoice, AdapterSummary, Gpu, GpuOptions};
 pub use headless::prepare_headless_env;
+pub use limits::{Limit, MeshLimits};
 pub use mesh::{Material, Mesh, Scene, TextureImage};
 pub use output::output_kind_for;
 pub use pipeline::{Shading, SHADER_SOURCE};
 pub use render::{
     GpuScene, ImageData, Lighting, OutputKind, RenderSettings, RenderedImage, Renderer, Target,
 };
-pub use scene::{load_scene, Shape};
+pub use refs::Refusal;
+pub use scene::{load_scene, load_scene_with, Shape};
 pub use tonemap::ToneMap;
 /// The wgpu this crate is built on (for `GpuOptions::backends`).
 pub use wgpu;

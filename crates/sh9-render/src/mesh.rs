@@ -3,6 +3,8 @@
 //! [`crate::shapes`]) produce a [`Scene`]; [`crate::render`] uploads it.
 
 use crate::error::RenderError;
+use crate::limits::{Budget, Limit, MeshLimits};
+use crate::refs;
 use crate::math::{self, Mat4, Vec3};
 use std::collections::HashMap;
 
@@ -126,28 +128,76 @@ pub struct TextureImage {
 }
 
 impl TextureImage {
-    /// Decodes a PNG/JPEG file.
+    /// Decodes a PNG/JPEG file (a regular file, within the default
+    /// [`MeshLimits::max_bytes`]).
     pub fn load(path: &std::path::Path) -> Result<TextureImage, RenderError> {
-        let bytes = std::fs::read(path).map_err(|e| RenderError::Texture {
-            file: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
-        Self::decode(&bytes, &path.display().to_string())
+        Self::load_limited(path, &MeshLimits::default())
     }
 
-    /// Decodes PNG/JPEG bytes.
-    pub fn decode(bytes: &[u8], name: &str) -> Result<TextureImage, RenderError> {
-        let img = image::load_from_memory(bytes).map_err(|e| RenderError::Texture {
-            file: name.to_string(),
-            reason: e.to_string(),
+    /// Decodes a PNG/JPEG file: only a regular file is read, and the file
+    /// and the decoded image each within `limits.max_bytes`. The path is
+    /// taken as given (a command-line path, not a mesh's reference).
+    pub fn load_limited(
+        path: &std::path::Path,
+        limits: &MeshLimits,
+    ) -> Result<TextureImage, RenderError> {
+        let name = path.display().to_string();
+        let mut budget = Budget::new(limits, &name);
+        let bytes = refs::read_file(path, "the texture", &mut budget).map_err(|e| match e {
+            refs::ReadError::Refused(r) => RenderError::Texture {
+                file: name.clone(),
+                reason: r.to_string(),
+            },
+            refs::ReadError::Limit(e) => e,
         })?;
+        Self::decode_limited(&bytes, &name, limits.max_bytes)
+    }
+
+    /// Decodes PNG/JPEG bytes (within the default [`MeshLimits::max_bytes`]).
+    pub fn decode(bytes: &[u8], name: &str) -> Result<TextureImage, RenderError> {
+        Self::decode_limited(bytes, name, MeshLimits::DEFAULT_MAX_BYTES)
+    }
+
+    /// Decodes PNG/JPEG bytes whose RGBA8 image (4 bytes a pixel) fits in
+    /// `max_bytes`; the size in the header is checked before decoding.
+    pub fn decode_limited(
+        bytes: &[u8],
+        name: &str,
+        max_bytes: u64,
+    ) -> Result<TextureImage, RenderError> {
+        let fail = |reason: String| RenderError::Texture {
+            file: name.to_string(),
+            reason,
+        };
+        let reader = || {
+            image::ImageReader::new(std::io::Cursor::new(bytes))
+                .with_guessed_format()
+                .map_err(|e| fail(e.to_string()))
+        };
+        let (w, h) = reader()?
+            .into_dimensions()
+            .map_err(|e| fail(e.to_string()))?;
+        let needed = u64::from(w) * u64::from(h) * 4;
+        if needed > max_bytes {
+            return Err(RenderError::MeshLimit {
+                file: name.to_string(),
+                what: format!("a {w}x{h} texture"),
+                limit: Limit::Bytes,
+                needed,
+                max: max_bytes,
+            });
+        }
+        let mut r = reader()?;
+        let mut lim = image::Limits::default();
+        // The decoder's own buffers: at most the RGBA8 size again (16-bit
+        // or float PNGs decode wider before the 8-bit conversion).
+        lim.max_alloc = Some(max_bytes.saturating_mul(2));
+        r.limits(lim);
+        let img = r.decode().map_err(|e| fail(e.to_string()))?;
         let rgba = img.to_rgba8();
         let (width, height) = rgba.dimensions();
         if width == 0 || height == 0 {
-            return Err(RenderError::Texture {
-                file: name.to_string(),
-                reason: "empty image".into(),
-            });
+            return Err(fail("empty image".into()));
         }
         Ok(TextureImage {
             width,

@@ -7,31 +7,100 @@
 //! - Materials: `Kd` is the base colour factor, `map_Kd` the base colour
 //!   texture (relative to the MTL's directory); with a map and no `Kd` the
 //!   factor is white. Objects without a material get a 0.8 grey.
-//! - A missing or unreadable MTL file or `map_Kd` image is not fatal: the
+//! - A missing or undecodable MTL file or `map_Kd` image is not fatal: the
 //!   material falls back to its `Kd` colour and a warning is recorded in
-//!   [`Scene::warnings`].
+//!   [`Scene::warnings`]. One the path policy refuses (absolute, outside the
+//!   OBJ's folder, not a regular file: see [`crate::refs`]) or beyond the
+//!   [`MeshLimits`] is an error.
 //! - Faces without normals get smooth, area-weighted normals.
 
 use crate::error::RenderError;
+use crate::limits::{Budget, MeshLimits};
 use crate::math;
 use crate::mesh::{DrawItem, Material, Mesh, Scene, TextureImage, Vertex};
+use crate::refs;
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::Path;
 
+/// Loads an OBJ file within the default [`MeshLimits`].
 pub fn load_obj(path: &Path) -> Result<Scene, RenderError> {
+    load_obj_with(path, &MeshLimits::default())
+}
+
+/// Loads an OBJ file within `limits`; `mtllib` and `map_Kd` are read from
+/// the file's folder under the path policy of [`crate::refs`].
+pub fn load_obj_with(path: &Path, limits: &MeshLimits) -> Result<Scene, RenderError> {
     let file = path.display().to_string();
-    if !path.is_file() {
-        return Err(RenderError::scene(&file, "no such file"));
+    let mut budget = Budget::new(limits, &file);
+    let bytes = refs::read_file(path, "the file", &mut budget)
+        .map_err(|e| e.into_file_error(&file))?;
+    let folder = path.parent().unwrap_or(Path::new("."));
+    load(&bytes, Some(folder), budget)
+}
+
+/// Loads OBJ text from bytes within `limits` (the bytes count towards
+/// [`MeshLimits::max_bytes`]); `mtllib` and `map_Kd` are resolved against
+/// `base` (none: materials are not loaded, with a warning). `file` names
+/// the source in messages.
+pub fn load_obj_bytes_with(
+    bytes: &[u8],
+    base: Option<&Path>,
+    file: &str,
+    limits: &MeshLimits,
+) -> Result<Scene, RenderError> {
+    let mut budget = Budget::new(limits, file);
+    budget.take_bytes(bytes.len() as u64, "the file")?;
+    load(bytes, base, budget)
+}
+
+/// An MTL library through the path policy: the parsed library, or why
+/// not. A policy refusal or an exceeded budget is kept in `fatal` (tobj's
+/// loader callback can only return its own error type).
+fn load_mtl(
+    folder: Option<&Path>,
+    name: &Path,
+    budget: &RefCell<&mut Budget>,
+    fatal: &RefCell<Option<RenderError>>,
+) -> tobj::MTLLoadResult {
+    let Some(folder) = folder else {
+        return Err(tobj::LoadError::OpenFileFailed);
+    };
+    let reference = name.to_string_lossy();
+    match refs::read_reference(folder, &reference, &mut budget.borrow_mut()) {
+        Ok(bytes) => tobj::load_mtl_buf(&mut std::io::Cursor::new(bytes)),
+        Err(RenderError::MeshReference {
+            refusal: refs::Refusal::Unreadable(_),
+            ..
+        }) => Err(tobj::LoadError::OpenFileFailed),
+        Err(e) => {
+            fatal.borrow_mut().get_or_insert(e);
+            Err(tobj::LoadError::OpenFileFailed)
+        }
     }
+}
+
+fn load(bytes: &[u8], folder: Option<&Path>, mut budget: Budget) -> Result<Scene, RenderError> {
+    let file = budget.file.clone();
     let opts = tobj::LoadOptions {
         triangulate: true,
         single_index: true,
         ..Default::default()
     };
-    let (models, materials) = tobj::load_obj(path, &opts)
-        .map_err(|e| RenderError::scene(&file, format!("malformed OBJ: {e}")))?;
+    let fatal = RefCell::new(None);
+    let parsed = {
+        let cell = RefCell::new(&mut budget);
+        tobj::load_obj_buf(&mut std::io::Cursor::new(bytes), &opts, |p| {
+            load_mtl(folder, p, &cell, &fatal)
+        })
+    };
+    if let Some(e) = fatal.into_inner() {
+        return Err(e);
+    }
+    let (models, materials) =
+        parsed.map_err(|e| RenderError::scene(&file, format!("malformed OBJ: {e}")))?;
     let mut scene = Scene::default();
-    let dir = path.parent().unwrap_or(Path::new("."));
+    let dir = folder.unwrap_or(Path::new("."));
     let obj_materials = match materials {
         Ok(m) => m,
         Err(e) => {
@@ -45,22 +114,11 @@ pub fn load_obj(path: &Path) -> Result<Scene, RenderError> {
     for m in &obj_materials {
         let texture = match &m.diffuse_texture {
             Some(name) if !name.trim().is_empty() => {
-                *texture_cache.entry(name.clone()).or_insert_with(|| {
-                    let p = dir.join(name.trim());
-                    match TextureImage::load(&p) {
-                        Ok(t) => {
-                            scene.textures.push(t);
-                            Some(scene.textures.len() - 1)
-                        }
-                        Err(e) => {
-                            scene.warnings.push(format!(
-                                "{file}: material '{}': {e}; using its base colour instead",
-                                m.name
-                            ));
-                            None
-                        }
-                    }
-                })
+                if !texture_cache.contains_key(name) {
+                    let t = load_texture(dir, name.trim(), &mut budget, &mut scene, &m.name)?;
+                    texture_cache.insert(name.clone(), t);
+                }
+                texture_cache[name]
             }
             _ => None,
         };
@@ -84,6 +142,9 @@ pub fn load_obj(path: &Path) -> Result<Scene, RenderError> {
         if m.indices.is_empty() {
             continue;
         }
+        let what = format!("object '{}'", model.name);
+        budget.take_bytes(n as u64 * 32 + m.indices.len() as u64 * 4, &what)?;
+        budget.take_triangles(m.indices.len() as u64 / 3)?;
         let has_normals = m.normals.len() == m.positions.len();
         let has_uvs = m.texcoords.len() / 2 == n;
         let vertices = (0..n)
@@ -126,4 +187,46 @@ pub fn load_obj(path: &Path) -> Result<Scene, RenderError> {
     }
     scene.validate(&file)?;
     Ok(scene)
+}
+
+/// The `map_Kd` image `name` (relative to the MTL's folder, which tobj
+/// takes as the OBJ's): its scene texture, or `None` with a warning when it
+/// is missing or does not decode. A refusal of the path policy or the
+/// budget is an error.
+fn load_texture(
+    dir: &Path,
+    name: &str,
+    budget: &mut Budget,
+    scene: &mut Scene,
+    material: &str,
+) -> Result<Option<usize>, RenderError> {
+    let file = budget.file.clone();
+    let warn = |scene: &mut Scene, e: &dyn std::fmt::Display| {
+        scene.warnings.push(format!(
+            "{file}: material '{material}': {e}; using its base colour instead"
+        ));
+    };
+    let bytes = match refs::read_reference(dir, name, budget) {
+        Ok(b) => b,
+        Err(RenderError::MeshReference {
+            refusal: refs::Refusal::Unreadable(why),
+            ..
+        }) => {
+            warn(scene, &format!("texture {name}: {why}"));
+            return Ok(None);
+        }
+        Err(e) => return Err(e),
+    };
+    match TextureImage::decode_limited(&bytes, name, budget.bytes_left()) {
+        Ok(t) => {
+            budget.take_bytes(t.rgba8.len() as u64, &format!("texture {name}"))?;
+            scene.textures.push(t);
+            Ok(Some(scene.textures.len() - 1))
+        }
+        Err(e @ RenderError::MeshLimit { .. }) => Err(e),
+        Err(e) => {
+            warn(scene, &e);
+            Ok(None)
+        }
+    }
 }

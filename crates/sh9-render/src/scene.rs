@@ -1,6 +1,7 @@
 //! Loading a scene file by its extension, plus the built-in shapes.
 
 use crate::error::RenderError;
+use crate::limits::MeshLimits;
 use crate::mesh::{Scene, TextureImage};
 use crate::shapes;
 use std::path::Path;
@@ -33,17 +34,28 @@ impl Shape {
     }
 }
 
-/// Loads `.obj`, `.gltf` or `.glb`. `texture` (if given) is bound to every
-/// material without a texture of its own (e.g. an OBJ without MTL).
+/// Loads `.obj`, `.gltf` or `.glb` within the default [`MeshLimits`].
+/// `texture` (if given) is bound to every material without a texture of its
+/// own (e.g. an OBJ without MTL).
 pub fn load_scene(path: &Path, texture: Option<&Path>) -> Result<Scene, RenderError> {
+    load_scene_with(path, texture, &MeshLimits::default())
+}
+
+/// [`load_scene`] within `limits` (also for `texture`, which is read as
+/// given: a command-line path is not held to the mesh's folder).
+pub fn load_scene_with(
+    path: &Path,
+    texture: Option<&Path>,
+    limits: &MeshLimits,
+) -> Result<Scene, RenderError> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase)
         .unwrap_or_default();
     let mut scene = match ext.as_str() {
-        "obj" => crate::obj::load_obj(path)?,
-        "gltf" | "glb" => crate::gltf::load_gltf(path)?,
+        "obj" => crate::obj::load_obj_with(path, limits)?,
+        "gltf" | "glb" => crate::gltf::load_gltf_with(path, limits)?,
         _ => {
             return Err(RenderError::scene(
                 path.display(),
@@ -52,7 +64,7 @@ pub fn load_scene(path: &Path, texture: Option<&Path>) -> Result<Scene, RenderEr
         }
     };
     if let Some(t) = texture {
-        scene.bind_texture_to_untextured(TextureImage::load(t)?);
+        scene.bind_texture_to_untextured(TextureImage::load_limited(t, limits)?);
     }
     Ok(scene)
 }
