@@ -22,7 +22,7 @@ usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 if [ "${1:-}" = "--mutate" ]; then
   SH9_MUTATE_DECODERS="${SH9_MUTATE_DECODERS:-10000}" \
   SH9_MUTATE_MESHES="${SH9_MUTATE_MESHES:-1000}" \
-    exec nice -n 19 cargo test --release -p sh9-render --test mutate -- --nocapture
+    exec nice -n 19 cargo test -p sh9-render --test mutate -- --nocapture
 fi
 [ $# -eq 2 ] || usage
 target="$1"; secs="$2"
@@ -38,7 +38,9 @@ cd fuzz
 # -rss_limit_mb: the 4 GiB budget the loaders promise to stay within
 # (a bigger allocation is a finding); -timeout: one input taking more than
 # 10 s is a hang.
-exec nice -n 19 cargo +nightly fuzz run "$target" \
+features=()
+case "$target" in obj|gltf|glb) features=(--features mesh) ;; esac
+exec nice -n 19 cargo +nightly fuzz run "${features[@]}" "$target" \
   "corpus-new/$target" "corpus/$target" -- \
   -max_total_time="$secs" -rss_limit_mb=4096 -malloc_limit_mb=4096 -timeout=10 \
   -artifact_prefix="artifacts/$target/" -print_final_stats=1

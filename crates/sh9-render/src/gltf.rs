@@ -122,6 +122,7 @@ fn roots(document: &gltf::Document) -> Vec<usize> {
 /// a last line of defence.
 fn parse(bytes: &[u8]) -> Result<(gltf::Document, Option<Vec<u8>>), String> {
     let run = || -> Result<(gltf::Document, Option<Vec<u8>>), String> {
+        crate::gltf_check::check_glb_header(bytes)?;
         let gltf::Gltf { document, blob } =
             gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| e.to_string())?;
         crate::gltf_check::check(document.as_json())?;

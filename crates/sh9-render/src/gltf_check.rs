@@ -22,6 +22,23 @@ use gltf::json::mesh::Semantic;
 use gltf::json::validation::Checked;
 use gltf::json::Root;
 
+/// The GLB header's total length, which gltf 1.4 reduces by the 12 header
+/// bytes unchecked (`Glb::from_slice`, binary.rs:252: a panic in a debug
+/// build, found by the mutation run). Bytes that do not start with the GLB
+/// magic are JSON and pass.
+pub(crate) fn check_glb_header(bytes: &[u8]) -> Result<(), String> {
+    if bytes.len() < 12 || &bytes[..4] != b"glTF" {
+        return Ok(());
+    }
+    let length = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]);
+    if length < 12 {
+        return Err(format!(
+            "GLB header claims a total length of {length} bytes, less than the 12-byte header"
+        ));
+    }
+    Ok(())
+}
+
 /// The first problem found, worded for "{file}: {problem}".
 pub(crate) fn check(root: &Root) -> Result<(), String> {
     for (i, v) in root.buffer_views.iter().enumerate() {

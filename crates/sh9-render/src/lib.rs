@@ -41,6 +41,7 @@ pub mod limits;
 pub mod math;
 pub mod mesh;
 pub mod obj;
+mod obj_check;
 pub mod output;
 pub mod refs;
 pub mod pipeline;

@@ -87,6 +87,8 @@ fn load(bytes: &[u8], folder: Option<&Path>, mut budget: Budget) -> Result<Scene
         single_index: true,
         ..Default::default()
     };
+    crate::obj_check::check_indices(bytes)
+        .map_err(|e| RenderError::scene(&file, format!("malformed OBJ: {e}")))?;
     let fatal = RefCell::new(None);
     let parsed = {
         let cell = RefCell::new(&mut budget);

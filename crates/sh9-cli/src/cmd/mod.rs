@@ -16,6 +16,8 @@ pub mod figures;
 pub mod fit;
 pub mod fit_output;
 pub mod irradiance;
+#[cfg(feature = "gpu")]
+pub mod mesh_args;
 #[cfg(not(feature = "gpu"))]
 pub mod no_gpu;
 #[cfg(feature = "gpu")]

@@ -89,6 +89,9 @@ pub struct RenderArgs {
     #[arg(long, value_name = "IMAGE", requires = "mesh")]
     pub texture: Option<PathBuf>,
 
+    #[command(flatten)]
+    pub mesh_limits: super::mesh_args::MeshArgs,
+
     /// Camera orbit angle about +y in degrees (+ = camera moves towards +x).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub yaw: f64,
@@ -379,7 +382,8 @@ pub fn run(a: RenderArgs) -> Result<()> {
     };
 
     let scene = match &a.mesh {
-        Some(p) => sh9_render::load_scene(p, a.texture.as_deref()).map_err(runtime)?,
+        Some(p) => sh9_render::load_scene_with(p, a.texture.as_deref(), &a.mesh_limits.limits())
+            .map_err(super::mesh_args::mesh_error)?,
         None => a.shape.unwrap_or(Shape::Sphere).scene(),
     };
     for w in &scene.warnings {
