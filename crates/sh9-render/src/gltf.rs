@@ -39,8 +39,8 @@ pub fn load_gltf(path: &Path) -> Result<Scene, RenderError> {
 pub fn load_gltf_with(path: &Path, limits: &MeshLimits) -> Result<Scene, RenderError> {
     let file = path.display().to_string();
     let mut budget = Budget::new(limits, &file);
-    let bytes = refs::read_file(path, "the file", &mut budget)
-        .map_err(|e| e.into_file_error(&file))?;
+    let bytes =
+        refs::read_file(path, "the file", &mut budget).map_err(|e| e.into_file_error(&file))?;
     let folder = path.parent().unwrap_or(Path::new("."));
     load(&bytes, Some(folder), &mut budget)
 }
@@ -104,7 +104,10 @@ fn load(bytes: &[u8], folder: Folder, budget: &mut Budget) -> Result<Scene, Rend
 /// The nodes a scene starts from: the default scene's, else the first
 /// scene's, else every node that is nobody's child.
 fn roots(document: &gltf::Document) -> Vec<usize> {
-    if let Some(s) = document.default_scene().or_else(|| document.scenes().next()) {
+    if let Some(s) = document
+        .default_scene()
+        .or_else(|| document.scenes().next())
+    {
         return s.nodes().map(|n| n.index()).collect();
     }
     let mut is_child = vec![false; document.nodes().len()];
@@ -303,7 +306,9 @@ impl Loader<'_> {
             .get(&gltf::Semantic::Positions)
             .map_or(0, |a| a.count() as u64);
         let indices = prim.indices().map_or(vertices, |a| a.count() as u64);
-        let bytes = vertices.saturating_mul(32).saturating_add(indices.saturating_mul(4));
+        let bytes = vertices
+            .saturating_mul(32)
+            .saturating_add(indices.saturating_mul(4));
         self.budget
             .take_bytes(bytes, &format!("{what}'s vertex and index data"))
     }
@@ -319,7 +324,8 @@ impl Loader<'_> {
             Some(info) => {
                 let tex = info.texture();
                 let sampler = tex.sampler();
-                let t = self.texture(tex.source(), wrap(sampler.wrap_s()), wrap(sampler.wrap_t()))?;
+                let t =
+                    self.texture(tex.source(), wrap(sampler.wrap_s()), wrap(sampler.wrap_t()))?;
                 (t, info.tex_coord())
             }
             None => (None, 0),

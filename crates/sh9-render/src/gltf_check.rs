@@ -160,10 +160,12 @@ fn accessor_kind(
     at: &str,
     what: &str,
 ) -> Result<(ComponentType, Type), String> {
-    let acc = root
-        .accessors
-        .get(a)
-        .ok_or_else(|| format!("{at}: {what} refers to accessor {a} of {}", root.accessors.len()))?;
+    let acc = root.accessors.get(a).ok_or_else(|| {
+        format!(
+            "{at}: {what} refers to accessor {a} of {}",
+            root.accessors.len()
+        )
+    })?;
     match (acc.component_type, acc.type_) {
         (Checked::Valid(c), Checked::Valid(t)) => Ok((c.0, t)),
         _ => Err(format!("accessor {a} has an unknown componentType or type")),
@@ -207,26 +209,58 @@ fn check_accessor(root: &Root, i: usize) -> Result<(), String> {
             ));
         }
         let isize = match s.indices.component_type {
-            Checked::Valid(ic) if matches!(ic.0, ComponentType::U8 | ComponentType::U16 | ComponentType::U32) => {
+            Checked::Valid(ic)
+                if matches!(
+                    ic.0,
+                    ComponentType::U8 | ComponentType::U16 | ComponentType::U32
+                ) =>
+            {
                 component_size(ic.0)
             }
-            _ => return Err(format!("accessor {i}: sparse indices are not unsigned integers")),
+            _ => {
+                return Err(format!(
+                    "accessor {i}: sparse indices are not unsigned integers"
+                ))
+            }
         };
         let what = format!("accessor {i} sparse indices");
-        check_range(root, s.indices.buffer_view.value(), s.indices.byte_offset.0, n, isize, &what)?;
+        check_range(
+            root,
+            s.indices.buffer_view.value(),
+            s.indices.byte_offset.0,
+            n,
+            isize,
+            &what,
+        )?;
         let what = format!("accessor {i} sparse values");
-        check_range(root, s.values.buffer_view.value(), s.values.byte_offset.0, n, elem, &what)?;
+        check_range(
+            root,
+            s.values.buffer_view.value(),
+            s.values.byte_offset.0,
+            n,
+            elem,
+            &what,
+        )?;
     }
     Ok(())
 }
 
 /// `count` elements of `elem` bytes from `offset` in view `v` (with its
 /// stride, else tightly packed) lie inside the view.
-fn check_range(root: &Root, v: usize, offset: u64, count: u64, elem: u64, what: &str) -> Result<(), String> {
-    let view = root
-        .buffer_views
-        .get(v)
-        .ok_or_else(|| format!("{what} refers to buffer view {v} of {}", root.buffer_views.len()))?;
+fn check_range(
+    root: &Root,
+    v: usize,
+    offset: u64,
+    count: u64,
+    elem: u64,
+    what: &str,
+) -> Result<(), String> {
+    let view = root.buffer_views.get(v).ok_or_else(|| {
+        format!(
+            "{what} refers to buffer view {v} of {}",
+            root.buffer_views.len()
+        )
+    })?;
     let stride = view.byte_stride.map_or(elem, |s| s.0 as u64);
     if stride < elem {
         return Err(format!(

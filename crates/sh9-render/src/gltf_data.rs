@@ -47,7 +47,9 @@ fn uri_bytes(
         refusal,
     };
     if uri.contains("://") {
-        return Err(refused(Refusal::NotAPath("a URL; only relative file names are read")));
+        return Err(refused(Refusal::NotAPath(
+            "a URL; only relative file names are read",
+        )));
     }
     let name = refs::percent_decode(uri).map_err(refused)?;
     let Some(folder) = folder else {
@@ -73,7 +75,10 @@ pub(crate) fn load_buffers(
         let mut data = match (&b.uri, i) {
             (Some(uri), _) => uri_bytes(uri, folder, budget, &what)?,
             (None, 0) => blob.take().ok_or_else(|| {
-                RenderError::scene(&file, "buffer 0 has no uri and there is no GLB binary chunk")
+                RenderError::scene(
+                    &file,
+                    "buffer 0 has no uri and there is no GLB binary chunk",
+                )
             })?,
             (None, _) => {
                 return Err(RenderError::scene(
@@ -86,7 +91,10 @@ pub(crate) fn load_buffers(
         if (data.len() as u64) < want {
             return Err(RenderError::scene(
                 &file,
-                format!("{what} holds {} bytes, fewer than its byteLength {want}", data.len()),
+                format!(
+                    "{what} holds {} bytes, fewer than its byteLength {want}",
+                    data.len()
+                ),
             ));
         }
         data.truncate(want as usize);

@@ -43,9 +43,9 @@ pub mod mesh;
 pub mod obj;
 mod obj_check;
 pub mod output;
-pub mod refs;
 pub mod pipeline;
 pub mod project;
+pub mod refs;
 pub mod render;
 pub mod scene;
 pub mod shapes;
@@ -62,10 +62,10 @@ pub use limits::{Limit, MeshLimits};
 pub use mesh::{Material, Mesh, Scene, TextureImage};
 pub use output::output_kind_for;
 pub use pipeline::{Shading, SHADER_SOURCE};
+pub use refs::Refusal;
 pub use render::{
     GpuScene, ImageData, Lighting, OutputKind, RenderSettings, RenderedImage, Renderer, Target,
 };
-pub use refs::Refusal;
 pub use scene::{load_scene, load_scene_with, Shape};
 pub use tonemap::ToneMap;
 /// The wgpu this crate is built on (for `GpuOptions::backends`).

@@ -4,8 +4,8 @@
 
 use crate::error::RenderError;
 use crate::limits::{Budget, Limit, MeshLimits};
-use crate::refs;
 use crate::math::{self, Mat4, Vec3};
+use crate::refs;
 use std::collections::HashMap;
 
 /// One vertex as the shader reads it (`VsIn`): 32 bytes.

@@ -33,8 +33,8 @@ pub fn load_obj(path: &Path) -> Result<Scene, RenderError> {
 pub fn load_obj_with(path: &Path, limits: &MeshLimits) -> Result<Scene, RenderError> {
     let file = path.display().to_string();
     let mut budget = Budget::new(limits, &file);
-    let bytes = refs::read_file(path, "the file", &mut budget)
-        .map_err(|e| e.into_file_error(&file))?;
+    let bytes =
+        refs::read_file(path, "the file", &mut budget).map_err(|e| e.into_file_error(&file))?;
     let folder = path.parent().unwrap_or(Path::new("."));
     load(&bytes, Some(folder), budget)
 }

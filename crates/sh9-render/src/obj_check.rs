@@ -65,9 +65,15 @@ mod tests {
     #[test]
     fn refuses_indices_before_the_first_or_after_the_last() {
         let e = check_indices(b"v 0 0 0\nvn 0 0 1\nf 1//-11 1 1\n").unwrap_err();
-        assert_eq!(e, "line 3: normal index -11 out of range (1 defined before it)");
+        assert_eq!(
+            e,
+            "line 3: normal index -11 out of range (1 defined before it)"
+        );
         let e = check_indices(b"v 0 0 0\nvt 0 0\nf 1/4611686018427387904 1 1\n").unwrap_err();
-        assert!(e.contains("texture coordinate index 4611686018427387904"), "{e}");
+        assert!(
+            e.contains("texture coordinate index 4611686018427387904"),
+            "{e}"
+        );
         // Defined after the face does not count.
         assert!(check_indices(b"f 1 1 1\nv 0 0 0\n").is_err());
     }

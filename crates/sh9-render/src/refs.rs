@@ -163,7 +163,8 @@ pub(crate) fn read_file(
 ) -> Result<Vec<u8>, ReadError> {
     let len = check_regular(path).map_err(ReadError::Refused)?;
     budget.take_bytes(len, what).map_err(ReadError::Limit)?;
-    let file = std::fs::File::open(path).map_err(|e| ReadError::Refused(Refusal::Unreadable(e.to_string())))?;
+    let file = std::fs::File::open(path)
+        .map_err(|e| ReadError::Refused(Refusal::Unreadable(e.to_string())))?;
     let meta = file
         .metadata()
         .map_err(|e| ReadError::Refused(Refusal::Unreadable(e.to_string())))?;
@@ -217,13 +218,14 @@ pub(crate) fn read_reference(
     budget: &mut Budget,
 ) -> Result<Vec<u8>, RenderError> {
     let file = budget.file.clone();
-    let path = resolve(folder, reference, budget.limits.allow_outside_paths).map_err(|refusal| {
-        RenderError::MeshReference {
-            file: file.clone(),
-            reference: reference.to_string(),
-            refusal,
-        }
-    })?;
+    let path =
+        resolve(folder, reference, budget.limits.allow_outside_paths).map_err(|refusal| {
+            RenderError::MeshReference {
+                file: file.clone(),
+                reference: reference.to_string(),
+                refusal,
+            }
+        })?;
     read_file(&path, &format!("'{reference}'"), budget).map_err(|e| e.into_error(&file, reference))
 }
 
@@ -235,7 +237,10 @@ mod tests {
     fn resolve_keeps_relative_paths_inside() {
         let d = Path::new("/nonexistent-sh9/m");
         assert_eq!(resolve(d, "a/b.bin", false).unwrap(), d.join("a/b.bin"));
-        assert_eq!(resolve(d, "a/../b.bin", false).unwrap(), d.join("a/../b.bin"));
+        assert_eq!(
+            resolve(d, "a/../b.bin", false).unwrap(),
+            d.join("a/../b.bin")
+        );
         assert_eq!(resolve(d, "../b.bin", false), Err(Refusal::OutsideFolder));
         assert_eq!(resolve(d, "a/../../b", false), Err(Refusal::OutsideFolder));
         assert_eq!(resolve(d, "/dev/zero", false), Err(Refusal::Absolute));

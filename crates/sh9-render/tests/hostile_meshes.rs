@@ -115,8 +115,8 @@ fn gltf_fan_out_within_the_limits_draws_every_instance() {
         .collect();
     nodes.push(r#"{"mesh":0}"#.into());
     let text = gltf(&triangle_uri(), &nodes.join(","), "0", "");
-    let scene = load_gltf_bytes_with(text.as_bytes(), None, "fan.gltf", &MeshLimits::default())
-        .unwrap();
+    let scene =
+        load_gltf_bytes_with(text.as_bytes(), None, "fan.gltf", &MeshLimits::default()).unwrap();
     assert_eq!(scene.draws.len(), 1024);
     assert_eq!(scene.triangle_count(), 1024);
     // The same file with a triangle limit below 1024 is refused.
@@ -126,7 +126,14 @@ fn gltf_fan_out_within_the_limits_draws_every_instance() {
     };
     let e = load_gltf_bytes_with(text.as_bytes(), None, "fan.gltf", &limits).unwrap_err();
     assert!(
-        matches!(e, RenderError::MeshLimit { limit: Limit::Triangles, max: 1000, .. }),
+        matches!(
+            e,
+            RenderError::MeshLimit {
+                limit: Limit::Triangles,
+                max: 1000,
+                ..
+            }
+        ),
         "{e:?}"
     );
 }
@@ -142,7 +149,10 @@ fn gltf_node_cycle_is_an_error() {
     );
     let (e, msg) = load_err(&dir, "cycle.gltf", &text, &MeshLimits::default());
     assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
-    assert!(msg.contains("own ancestor") || msg.contains("cycle"), "{msg}");
+    assert!(
+        msg.contains("own ancestor") || msg.contains("cycle"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -164,7 +174,9 @@ fn gltf_buffer_view_of_length_2_pow_53_is_an_error_not_a_panic() {
     let (e, msg) = load_err(&dir, "view.gltf", &text, &MeshLimits::default());
     assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
     assert!(
-        msg.contains("buffer view 1 ends at byte 9007199254740992, past the end of buffer 0 (36 bytes)"),
+        msg.contains(
+            "buffer view 1 ends at byte 9007199254740992, past the end of buffer 0 (36 bytes)"
+        ),
         "{msg}"
     );
 }
@@ -181,7 +193,9 @@ fn gltf_indices_pointing_at_a_float_accessor_is_an_error_not_a_panic() {
     let (e, msg) = load_err(&dir, "float_indices.gltf", &text, &MeshLimits::default());
     assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
     assert!(
-        msg.contains("indices are accessor 1 of FLOAT SCALAR; indices must be unsigned integer scalars"),
+        msg.contains(
+            "indices are accessor 1 of FLOAT SCALAR; indices must be unsigned integer scalars"
+        ),
         "{msg}"
     );
 }
@@ -192,16 +206,26 @@ fn gltf_accessor_past_its_view_and_count_zero_are_errors() {
     let past = gltf(&triangle_uri(), r#"{"mesh":0}"#, "0", "")
         .replace(r#""count":3,"type":"VEC3""#, r#""count":4,"type":"VEC3""#);
     let (_, msg) = load_err(&dir, "past.gltf", &past, &MeshLimits::default());
-    assert!(msg.contains("accessor 0: 4 elements end at byte 48, past the end of buffer view 0 (36 bytes)"), "{msg}");
+    assert!(
+        msg.contains(
+            "accessor 0: 4 elements end at byte 48, past the end of buffer view 0 (36 bytes)"
+        ),
+        "{msg}"
+    );
     let zero = gltf(&triangle_uri(), r#"{"mesh":0}"#, "0", "")
         .replace(r#""count":3,"type":"VEC3""#, r#""count":0,"type":"VEC3""#);
     let (_, msg) = load_err(&dir, "zero.gltf", &zero, &MeshLimits::default());
     assert!(msg.contains("accessor 0 has count 0"), "{msg}");
     // POSITION of the wrong type would be read as f32 VEC3 by the reader.
-    let bytes = gltf(&triangle_uri(), r#"{"mesh":0}"#, "0", "")
-        .replace(r#""componentType":5126,"count":3"#, r#""componentType":5121,"count":3"#);
+    let bytes = gltf(&triangle_uri(), r#"{"mesh":0}"#, "0", "").replace(
+        r#""componentType":5126,"count":3"#,
+        r#""componentType":5121,"count":3"#,
+    );
     let (_, msg) = load_err(&dir, "u8_position.gltf", &bytes, &MeshLimits::default());
-    assert!(msg.contains("POSITION is accessor 0 of UNSIGNED_BYTE VEC3"), "{msg}");
+    assert!(
+        msg.contains("POSITION is accessor 0 of UNSIGNED_BYTE VEC3"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -213,7 +237,10 @@ fn gltf_buffer_uri_dev_zero_is_refused_not_read() {
         matches!(&e, RenderError::MeshReference { refusal: Refusal::Absolute, reference, .. } if reference == "/dev/zero"),
         "{e:?}"
     );
-    assert!(msg.contains("refers to '/dev/zero': an absolute path"), "{msg}");
+    assert!(
+        msg.contains("refers to '/dev/zero': an absolute path"),
+        "{msg}"
+    );
     // Allowed outside paths still read only regular files.
     let open = MeshLimits {
         allow_outside_paths: true,
@@ -221,10 +248,19 @@ fn gltf_buffer_uri_dev_zero_is_refused_not_read() {
     };
     let (e, msg) = within(30, move || load_err(&dir, "zero.gltf", &text, &open));
     assert!(
-        matches!(e, RenderError::MeshReference { refusal: Refusal::NotRegularFile("a character device"), .. }),
+        matches!(
+            e,
+            RenderError::MeshReference {
+                refusal: Refusal::NotRegularFile("a character device"),
+                ..
+            }
+        ),
         "{e:?}"
     );
-    assert!(msg.contains("a character device, not a regular file"), "{msg}");
+    assert!(
+        msg.contains("a character device, not a regular file"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -232,12 +268,23 @@ fn gltf_buffer_in_a_fifo_is_refused_without_blocking() {
     let dir = out_dir("hostile_buffer_fifo");
     fifo(&dir, "pipe.bin");
     let text = gltf("pipe.bin", r#"{"mesh":0}"#, "0", "");
-    let (e, msg) = within(30, move || load_err(&dir, "fifo.gltf", &text, &MeshLimits::default()));
+    let (e, msg) = within(30, move || {
+        load_err(&dir, "fifo.gltf", &text, &MeshLimits::default())
+    });
     assert!(
-        matches!(e, RenderError::MeshReference { refusal: Refusal::NotRegularFile("a FIFO"), .. }),
+        matches!(
+            e,
+            RenderError::MeshReference {
+                refusal: Refusal::NotRegularFile("a FIFO"),
+                ..
+            }
+        ),
         "{e:?}"
     );
-    assert!(msg.contains("refers to 'pipe.bin': a FIFO, not a regular file"), "{msg}");
+    assert!(
+        msg.contains("refers to 'pipe.bin': a FIFO, not a regular file"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -260,11 +307,30 @@ fn gltf_texture_uri_dev_zero_and_fifo_are_refused() {
     let zero = textured("/dev/zero");
     let fifo_text = textured("pipe.png");
     let d = dir.clone();
-    let (e, _) = within(30, move || load_err(&d, "tex_zero.gltf", &zero, &MeshLimits::default()));
-    assert!(matches!(e, RenderError::MeshReference { refusal: Refusal::Absolute, .. }), "{e:?}");
-    let (e, msg) = within(30, move || load_err(&dir, "tex_fifo.gltf", &fifo_text, &MeshLimits::default()));
+    let (e, _) = within(30, move || {
+        load_err(&d, "tex_zero.gltf", &zero, &MeshLimits::default())
+    });
     assert!(
-        matches!(e, RenderError::MeshReference { refusal: Refusal::NotRegularFile("a FIFO"), .. }),
+        matches!(
+            e,
+            RenderError::MeshReference {
+                refusal: Refusal::Absolute,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    let (e, msg) = within(30, move || {
+        load_err(&dir, "tex_fifo.gltf", &fifo_text, &MeshLimits::default())
+    });
+    assert!(
+        matches!(
+            e,
+            RenderError::MeshReference {
+                refusal: Refusal::NotRegularFile("a FIFO"),
+                ..
+            }
+        ),
         "{e:?}"
     );
     assert!(msg.contains("'pipe.png'"), "{msg}");
@@ -279,7 +345,16 @@ fn gltf_buffer_outside_the_folder_is_refused_unless_allowed() {
     for uri in ["../outside.bin", "sub/..%2F..%2Foutside.bin"] {
         let text = gltf(uri, r#"{"mesh":0}"#, "0", "");
         let (e, _) = load_err(&inner, "up.gltf", &text, &MeshLimits::default());
-        assert!(matches!(e, RenderError::MeshReference { refusal: Refusal::OutsideFolder, .. }), "{uri}: {e:?}");
+        assert!(
+            matches!(
+                e,
+                RenderError::MeshReference {
+                    refusal: Refusal::OutsideFolder,
+                    ..
+                }
+            ),
+            "{uri}: {e:?}"
+        );
     }
     // A symbolic link in the folder that leads out is refused too.
     let link = inner.join("link.bin");
@@ -287,7 +362,16 @@ fn gltf_buffer_outside_the_folder_is_refused_unless_allowed() {
     std::os::unix::fs::symlink(base.join("outside.bin"), &link).unwrap();
     let text = gltf("link.bin", r#"{"mesh":0}"#, "0", "");
     let (e, _) = load_err(&inner, "link.gltf", &text, &MeshLimits::default());
-    assert!(matches!(e, RenderError::MeshReference { refusal: Refusal::OutsideFolder, .. }), "{e:?}");
+    assert!(
+        matches!(
+            e,
+            RenderError::MeshReference {
+                refusal: Refusal::OutsideFolder,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
     // With the flag, the same file loads.
     let open = MeshLimits {
         allow_outside_paths: true,
@@ -295,7 +379,10 @@ fn gltf_buffer_outside_the_folder_is_refused_unless_allowed() {
     };
     let p = inner.join("up.gltf");
     std::fs::write(&p, gltf("../outside.bin", r#"{"mesh":0}"#, "0", "")).unwrap();
-    assert_eq!(load_scene_with(&p, None, &open).unwrap().triangle_count(), 1);
+    assert_eq!(
+        load_scene_with(&p, None, &open).unwrap().triangle_count(),
+        1
+    );
 }
 
 #[test]
@@ -309,7 +396,16 @@ fn gltf_buffer_beyond_the_byte_budget_is_refused_before_reading() {
         ..MeshLimits::default()
     };
     let (e, msg) = load_err(&dir, "budget.gltf", &text, &limits);
-    assert!(matches!(e, RenderError::MeshLimit { limit: Limit::Bytes, .. }), "{e:?}");
+    assert!(
+        matches!(
+            e,
+            RenderError::MeshLimit {
+                limit: Limit::Bytes,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
     assert!(msg.contains("'tri.bin' needs"), "{msg}");
 }
 
@@ -319,7 +415,16 @@ fn obj_mtllib_dev_zero_is_refused_not_read() {
     let dir = out_dir("hostile_mtllib_dev_zero");
     let text = "mtllib /dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     let (e, msg) = load_err(&dir, "zero.obj", text, &MeshLimits::default());
-    assert!(matches!(e, RenderError::MeshReference { refusal: Refusal::Absolute, .. }), "{e:?}");
+    assert!(
+        matches!(
+            e,
+            RenderError::MeshReference {
+                refusal: Refusal::Absolute,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
     assert!(msg.contains("refers to '/dev/zero'"), "{msg}");
     let open = MeshLimits {
         allow_outside_paths: true,
@@ -327,7 +432,13 @@ fn obj_mtllib_dev_zero_is_refused_not_read() {
     };
     let (e, _) = within(30, move || load_err(&dir, "zero.obj", text, &open));
     assert!(
-        matches!(e, RenderError::MeshReference { refusal: Refusal::NotRegularFile("a character device"), .. }),
+        matches!(
+            e,
+            RenderError::MeshReference {
+                refusal: Refusal::NotRegularFile("a character device"),
+                ..
+            }
+        ),
         "{e:?}"
     );
 }
@@ -338,23 +449,56 @@ fn obj_mtllib_and_map_kd_in_fifos_are_refused_without_blocking() {
     fifo(&dir, "pipe.mtl");
     let text = "mtllib pipe.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     let d = dir.clone();
-    let (e, _) = within(30, move || load_err(&d, "fifo.obj", text, &MeshLimits::default()));
-    assert!(matches!(e, RenderError::MeshReference { refusal: Refusal::NotRegularFile("a FIFO"), .. }), "{e:?}");
+    let (e, _) = within(30, move || {
+        load_err(&d, "fifo.obj", text, &MeshLimits::default())
+    });
+    assert!(
+        matches!(
+            e,
+            RenderError::MeshReference {
+                refusal: Refusal::NotRegularFile("a FIFO"),
+                ..
+            }
+        ),
+        "{e:?}"
+    );
     fifo(&dir, "pipe.png");
     std::fs::write(dir.join("tex.mtl"), "newmtl m\nmap_Kd pipe.png\n").unwrap();
     let text = "mtllib tex.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-    let (e, _) = within(30, move || load_err(&dir, "tex.obj", text, &MeshLimits::default()));
-    assert!(matches!(e, RenderError::MeshReference { refusal: Refusal::NotRegularFile("a FIFO"), .. }), "{e:?}");
+    let (e, _) = within(30, move || {
+        load_err(&dir, "tex.obj", text, &MeshLimits::default())
+    });
+    assert!(
+        matches!(
+            e,
+            RenderError::MeshReference {
+                refusal: Refusal::NotRegularFile("a FIFO"),
+                ..
+            }
+        ),
+        "{e:?}"
+    );
 }
 
 #[test]
 fn obj_missing_mtllib_stays_a_warning() {
     let dir = out_dir("hostile_obj_missing_mtl");
     let p = dir.join("m.obj");
-    std::fs::write(&p, "mtllib nowhere.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    std::fs::write(
+        &p,
+        "mtllib nowhere.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+    )
+    .unwrap();
     let scene = load_scene(&p, None).unwrap();
     assert_eq!(scene.triangle_count(), 1);
-    assert!(scene.warnings.iter().any(|w| w.contains("material library")), "{:?}", scene.warnings);
+    assert!(
+        scene
+            .warnings
+            .iter()
+            .any(|w| w.contains("material library")),
+        "{:?}",
+        scene.warnings
+    );
 }
 
 #[test]
@@ -370,7 +514,9 @@ fn mesh_file_that_is_a_fifo_is_refused_without_blocking() {
 #[test]
 fn texture_flag_dev_zero_is_refused() {
     let obj = mesh_path("teapot/teapot.obj");
-    let e = within(30, move || load_scene(&obj, Some(Path::new("/dev/zero"))).unwrap_err());
+    let e = within(30, move || {
+        load_scene(&obj, Some(Path::new("/dev/zero"))).unwrap_err()
+    });
     assert!(
         matches!(&e, RenderError::Texture { reason, .. } if reason.contains("a character device")),
         "{e:?}"
@@ -386,8 +532,22 @@ fn obj_triangles_beyond_the_limit_are_refused() {
         ..MeshLimits::default()
     };
     let (e, msg) = load_err(&dir, "two.obj", text, &limits);
-    assert!(matches!(e, RenderError::MeshLimit { limit: Limit::Triangles, needed: 2, max: 1, .. }), "{e:?}");
-    assert!(msg.contains("needs 2 triangles, above the limit of 1 triangles"), "{msg}");
+    assert!(
+        matches!(
+            e,
+            RenderError::MeshLimit {
+                limit: Limit::Triangles,
+                needed: 2,
+                max: 1,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    assert!(
+        msg.contains("needs 2 triangles, above the limit of 1 triangles"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -399,11 +559,17 @@ fn obj_relative_index_before_the_first_normal_is_an_error() {
     let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/-11 2/1/1 3/1/1\n";
     let (e, msg) = load_err(&dir, "rel.obj", text, &MeshLimits::default());
     assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
-    assert!(msg.contains("line 6: normal index -11 out of range (1 defined before it)"), "{msg}");
+    assert!(
+        msg.contains("line 6: normal index -11 out of range (1 defined before it)"),
+        "{msg}"
+    );
     // A huge positive texture index overflowed `vt * 2 + 1` the same way.
     let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nf 1/4611686018427387904 2 3\n";
     let (_, msg) = load_err(&dir, "big.obj", text, &MeshLimits::default());
-    assert!(msg.contains("texture coordinate index 4611686018427387904"), "{msg}");
+    assert!(
+        msg.contains("texture coordinate index 4611686018427387904"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -421,5 +587,7 @@ fn glb_header_length_below_12_is_an_error_not_a_panic() {
 }
 
 fn repo_file(rel: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(rel)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(rel)
 }

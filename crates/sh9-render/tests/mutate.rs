@@ -139,7 +139,10 @@ fn load(target: &str, bytes: &[u8]) -> Result<(), String> {
     };
     if let Err(msg) = &r {
         assert!(!msg.contains('\n'), "{target}: not one line: {msg:?}");
-        assert!(msg.contains(&name) || msg.starts_with("nothing to render"), "{target}: does not name the file: {msg}");
+        assert!(
+            msg.contains(&name) || msg.starts_with("nothing to render"),
+            "{target}: does not name the file: {msg}"
+        );
     }
     r
 }
@@ -165,7 +168,10 @@ fn run(targets: &[&str], n: usize, seed: u64) -> (usize, usize) {
             _ => {
                 let path = std::env::temp_dir().join(format!("sh9-mutant-{i}.{target}"));
                 std::fs::write(&path, &m).unwrap();
-                panic!("{target} mutant {i} panicked (caught or not); saved as {}", path.display());
+                panic!(
+                    "{target} mutant {i} panicked (caught or not); saved as {}",
+                    path.display()
+                );
             }
         }
     }

@@ -42,6 +42,7 @@ impl MeshArgs {
 
 /// A mesh-loading error with the flag that lifts it, when one does.
 pub fn mesh_error(e: RenderError) -> CliError {
+    use sh9_render::Refusal;
     let hint = match &e {
         RenderError::MeshLimit { limit, .. } => match limit {
             Limit::Bytes => Some("raise it with --max-mesh-bytes"),
@@ -49,12 +50,10 @@ pub fn mesh_error(e: RenderError) -> CliError {
             Limit::Triangles => Some("raise it with --max-triangles"),
             _ => None,
         },
-        RenderError::MeshReference { refusal, .. } => match refusal {
-            sh9_render::Refusal::Absolute | sh9_render::Refusal::OutsideFolder => {
-                Some("pass --allow-outside-paths to read it")
-            }
-            _ => None,
-        },
+        RenderError::MeshReference {
+            refusal: Refusal::Absolute | Refusal::OutsideFolder,
+            ..
+        } => Some("pass --allow-outside-paths to read it"),
         _ => None,
     };
     match hint {

@@ -77,22 +77,28 @@ fn load_probe(p: &Path, sanitize: bool) -> Result<(String, Vec<u8>)> {
         .unwrap_or_else(|| "probe".into());
     if sanitize && dirty {
         // Serve what was sanitized, losslessly (PFM is float32).
-        let pfm = sh9_io::encode(&image, sh9_io::Format::Pfm, &sh9_io::SaveOptions::default(), &shown)?;
+        let pfm = sh9_io::encode(
+            &image,
+            sh9_io::Format::Pfm,
+            &sh9_io::SaveOptions::default(),
+            &shown,
+        )?;
         return Ok((format!("{name}.sanitized.pfm"), pfm));
     }
     Ok((name, bytes))
 }
 
 pub fn run(args: ViewArgs) -> Result<()> {
+    // The map first: a bad file is the user's first problem to hear about.
+    let probe = match &args.file {
+        None => None,
+        Some(p) => Some(load_probe(p, args.sanitize)?),
+    };
     if assets::FILES.is_empty() {
         return Err(CliError::runtime(
             "the viewer page is not built into this binary: run `bash scripts/setup.d/40-web.sh` (needs node and npm; it builds web/dist), then rebuild sh9 (`cargo build -p sh9-cli`)",
         ));
     }
-    let probe = match &args.file {
-        None => None,
-        Some(p) => Some(load_probe(p, args.sanitize)?),
-    };
     let listener =
         TcpListener::bind((Ipv4Addr::LOCALHOST, args.port.unwrap_or(0))).map_err(|e| {
             CliError::runtime(format!(
@@ -141,3 +147,65 @@ fn open_browser(url: &str) {
     }
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 4x2 PFM with one NaN pixel, and one negative.
+    fn nan_pfm(dir: &Path) -> PathBuf {
+        let mut img = sh9_io::Image::new(4, 2);
+        img.data.fill(0.5);
+        img.data[0] = f32::NAN;
+        img.data[5] = -1.0;
+        let bytes = sh9_io::encode(
+            &img,
+            sh9_io::Format::Pfm,
+            &sh9_io::SaveOptions::default(),
+            "t",
+        )
+        .unwrap();
+        let p = dir.join("nan.pfm");
+        std::fs::write(&p, bytes).unwrap();
+        p
+    }
+
+    #[test]
+    fn file_with_nan_is_refused_as_a_dropped_file_is() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = nan_pfm(dir.path());
+        let e = load_probe(&p, false).unwrap_err().to_string();
+        assert!(
+            e.contains("NaN or infinite") && e.contains("--sanitize"),
+            "{e}"
+        );
+        assert!(e.starts_with(&p.display().to_string()), "{e}");
+    }
+
+    #[test]
+    fn sanitized_file_is_served_as_the_sanitized_map() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = nan_pfm(dir.path());
+        let (name, bytes) = load_probe(&p, true).unwrap();
+        assert_eq!(name, "nan.pfm.sanitized.pfm");
+        let served = sh9_io::load_bytes(&bytes, &name).unwrap().image;
+        // NaN became 0 and the negative sample was clamped to 0; the rest
+        // is unchanged (PFM is float32, lossless).
+        assert_eq!(served.data[0], 0.0);
+        assert_eq!(served.data[5], 0.0);
+        assert!(served.data.iter().all(|v| v.is_finite() && *v >= 0.0));
+        assert_eq!(served.data[1], 0.5);
+    }
+
+    #[test]
+    fn fifo_given_as_the_file_is_refused_at_once() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("pipe.hdr");
+        assert!(std::process::Command::new("mkfifo")
+            .arg(&p)
+            .status()
+            .unwrap()
+            .success());
+        let e = load_probe(&p, false).unwrap_err().to_string();
+        assert!(e.contains("not a regular file"), "{e}");
+    }
+}

@@ -77,9 +77,7 @@ fn read_lines(r: &mut impl BufRead) -> Result<Vec<String>, HeadError> {
             .take((MAX_HEAD - total + 1) as u64)
             .read_until(b'\n', &mut line)
             .map_err(|e| match e.kind() {
-                std::io::ErrorKind::TimedOut | std::io::ErrorKind::WouldBlock => {
-                    HeadError::Timeout
-                }
+                std::io::ErrorKind::TimedOut | std::io::ErrorKind::WouldBlock => HeadError::Timeout,
                 _ => HeadError::Bad(e.to_string()),
             })?;
         if n == 0 {

@@ -27,7 +27,6 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
-
 /// What the server serves: files by URL path, and the optional probe
 /// (its file name and bytes).
 pub struct Site {

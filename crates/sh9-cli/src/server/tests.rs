@@ -166,7 +166,10 @@ fn slow_head_gets_408_at_the_deadline() {
     let took = t0.elapsed();
     assert_eq!(status, 408);
     // The deadline, plus scheduling slack on a loaded 2-core machine.
-    assert!(took >= deadline && took < Duration::from_secs(4), "{took:?}");
+    assert!(
+        took >= deadline && took < Duration::from_secs(4),
+        "{took:?}"
+    );
 }
 
 #[test]
@@ -185,10 +188,8 @@ fn caps_concurrent_connections() {
     let mut third = None;
     for _ in 0..50 {
         let mut s = TcpStream::connect(a).unwrap();
-        s.write_all(
-            format!("GET / HTTP/1.1\r\nHost: 127.0.0.1:{}\r\n\r\n", a.port()).as_bytes(),
-        )
-        .unwrap();
+        s.write_all(format!("GET / HTTP/1.1\r\nHost: 127.0.0.1:{}\r\n\r\n", a.port()).as_bytes())
+            .unwrap();
         let (status, head, _) = read_response(&mut s);
         if status == 503 {
             assert!(head.contains("Retry-After: 1"), "{head}");
