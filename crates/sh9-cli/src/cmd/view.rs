@@ -66,10 +66,15 @@ fn load_probe(p: &Path, sanitize: bool) -> Result<(String, Vec<u8>)> {
     // Decode once here so a bad file fails now, with the CLI's message.
     let mut image = sh9_io::load_bytes(&bytes, &shown)?.image;
     let dirty = !sh9_io::check_pixels(&image).is_clean();
+    let policy = if sanitize {
+        sh9_io::PixelPolicy::Sanitize
+    } else {
+        sh9_io::PixelPolicy::Refuse
+    };
     let mut warnings = Vec::new();
-    crate::input::check_pixel_policy(&shown, &mut image, sanitize, &mut warnings)?;
+    sh9_io::env::apply_pixel_policy(&shown, &mut image, policy, &mut warnings)?;
     for w in &warnings {
-        eprintln!("warning: {w}");
+        eprintln!("warning: {}", crate::input::warning_text(w));
     }
     let name = p
         .file_name()
