@@ -15,11 +15,7 @@ use std::path::{Path, PathBuf};
 /// Flags shared by every command that reads an environment map.
 #[derive(Args, Debug, Clone)]
 pub struct EnvArgs {
-    /// Layout of the input: latlong, angular, mirrorball, vcross, hcross,
-    /// faces. Default: detected from the aspect ratio (2:1 latlong, 3:4
-    /// vcross, 4:3 hcross, 1:6 stacked faces); a square image is taken as a
-    /// Debevec angular probe unless `--layout mirrorball` is given.
-    #[arg(long, value_name = "LAYOUT", value_parser = parse_layout)]
+    #[arg(long, value_name = "LAYOUT", value_parser = parse_layout, help = layout_help())]
     pub layout: Option<LayoutKind>,
 
     /// Six cube faces in the order px nx py ny pz nz (OpenGL cube-map
@@ -91,11 +87,15 @@ pub fn warning_text(w: &Warning) -> String {
 }
 
 pub fn parse_layout(s: &str) -> std::result::Result<LayoutKind, String> {
-    LayoutKind::from_name(s).ok_or_else(|| {
-        format!(
-            "unknown layout '{s}' (expected latlong, angular, mirrorball, vcross, hcross or faces)"
-        )
-    })
+    s.parse::<LayoutKind>().map_err(|e| e.to_string())
+}
+
+/// The `--layout` help, from the core's one list of names and aliases.
+pub fn layout_help() -> String {
+    format!(
+        "Layout of the input: {}. Default: detected from the aspect ratio (2:1 latlong, 3:4 vcross, 4:3 hcross, 1:6 stacked faces); a square image is taken as a Debevec angular probe unless `--layout mirrorball` is given.",
+        LayoutKind::names_text()
+    )
 }
 
 /// A loaded, validated environment map with its layout.
