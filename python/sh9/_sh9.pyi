@@ -32,6 +32,8 @@ def load(path: _Path) -> _F32:
     from sRGB to linear; NaN/Inf are kept: ``project`` refuses them).
     Decoder notes become ``UserWarning``s. Raises ``OSError`` (or
     ``FileNotFoundError``) when the file cannot be read or decoded.
+    ``max_pixels``: refuse images with more pixels than this before decoding
+    (default 16384 x 8192, a 16k latlong).
     """
     ...
 
@@ -79,7 +81,7 @@ def project_file(path: _Path, layout: Optional[str] = None, frame: str = "probe"
     decoded, ``ValueError`` for a size that fits no layout or NaN/Inf pixels.
     Decoder notes and negative-pixel notes become ``UserWarning``s. The GIL
     is released while loading and projecting. ``bands``: as for ``project``
-    (``(N*N, 3)`` for N bands).
+    (``(N*N, 3)`` for N bands). ``max_pixels``: as for ``load``.
     """
     ...
 

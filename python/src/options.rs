@@ -71,11 +71,9 @@ pub fn warning_text(w: &Warning) -> String {
 }
 
 pub fn parse_layout(s: &str) -> Result<LayoutKind> {
-    LayoutKind::from_name(s).ok_or_else(|| {
-        Error::value(format!(
-            "unknown layout '{s}' (expected latlong, angular, mirrorball, vcross, hcross or faces)"
-        ))
-    })
+    // The core's one list of names and aliases words the error.
+    s.parse::<LayoutKind>()
+        .map_err(|e| Error::value(e.to_string()))
 }
 
 pub fn parse_frame(s: &str) -> Result<Frame> {

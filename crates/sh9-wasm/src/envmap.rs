@@ -37,9 +37,8 @@ impl EnvMap {
     /// Errors are one line naming `name`, with the viewer's hints.
     pub fn decode(bytes: &[u8], name: &str, opts: &DecodeOptions) -> Result<EnvMap, String> {
         let layout = match &opts.layout {
-            Some(s) => Some(LayoutKind::from_name(s).ok_or_else(|| {
-                format!("unknown layout '{s}' (expected latlong, angular, mirrorball, vcross, hcross or faces)")
-            })?),
+            // The core's one list of names and aliases words the error.
+            Some(s) => Some(s.parse::<LayoutKind>().map_err(|e| e.to_string())?),
             None => None,
         };
         let mut limits = sh9_io::Limits::default();
@@ -178,6 +177,32 @@ mod tests {
                 assert!(c.c[i][ch].abs() < 1e-9, "{i} {}", c.c[i][ch]);
             }
         }
+    }
+
+    /// Regression: the viewer's layout error kept its own hand-written list
+    /// (no `ball`) after the core's one list of names landed.
+    #[test]
+    fn unknown_layout_error_lists_the_cores_names_and_aliases() {
+        let bytes = pfm(8, 8, |_, _| [1.0; 3]);
+        let opts = DecodeOptions {
+            layout: Some("cube-ish".into()),
+            ..DecodeOptions::default()
+        };
+        let e = EnvMap::decode(&bytes, "c.pfm", &opts).err().unwrap();
+        assert_eq!(
+            e,
+            format!(
+                "unknown layout 'cube-ish' (expected {})",
+                LayoutKind::names_text()
+            )
+        );
+        assert!(e.contains("ball"), "{e}");
+        let ball = DecodeOptions {
+            layout: Some("ball".into()),
+            ..DecodeOptions::default()
+        };
+        let m = EnvMap::decode(&bytes, "c.pfm", &ball).unwrap();
+        assert_eq!(m.layout.kind(), LayoutKind::MirrorBall);
     }
 
     #[test]
