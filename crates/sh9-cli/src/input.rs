@@ -145,3 +145,19 @@ pub fn load_env(path: Option<&Path>, args: &EnvArgs) -> Result<EnvInput> {
         warnings: env.warnings.iter().map(warning_text).collect(),
     })
 }
+
+/// Refuses an output that is the same file as any input of the map (the
+/// file, the faces of a faces folder, `--faces`), through links too: a
+/// usage error (exit 2) before any work, so `-o in.hdr` never destroys the
+/// input (issue 10). sh9-io decides what "the same file" is.
+pub fn refuse_output_onto_inputs(output: &Path, file: Option<&Path>, env: &EnvArgs) -> Result<()> {
+    let mut inputs: Vec<PathBuf> = env.faces.clone().unwrap_or_default();
+    if let Some(f) = file {
+        inputs.push(f.to_path_buf());
+        if let Ok(dir) = std::fs::read_dir(f) {
+            inputs.extend(dir.flatten().map(|e| e.path()));
+        }
+    }
+    let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    sh9_io::check_output(output, &refs).map_err(|e| CliError::usage(e.to_string()))
+}

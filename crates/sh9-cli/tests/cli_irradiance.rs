@@ -582,3 +582,43 @@ fn ctrl_c_stops_the_exact_sum_and_writes_nothing() {
     assert!(stderr.contains("interrupted"), "{stderr}");
     assert!(stray_files(d.path(), &[]).is_empty());
 }
+
+/// Regression (issue 10): `sh9 irradiance in.hdr -o in.hdr`, and the same
+/// through a symlink, overwrote the input with exit 0. Now exit 2 before
+/// any work, one line naming the file, the input byte for byte unchanged.
+#[test]
+fn irradiance_output_onto_its_input_is_refused_and_the_input_is_unchanged() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("in.hdr");
+    small_latlong(&input);
+    let before = std::fs::read(&input).unwrap();
+    let link = dir.path().join("link.hdr");
+    std::os::unix::fs::symlink(&input, &link).unwrap();
+    let i = input.to_str().unwrap();
+    for out in [input.to_str().unwrap(), link.to_str().unwrap()] {
+        let o = run(&["irradiance", i, "-o", out, "--size", "8"]);
+        assert_eq!(o.code, 2, "{out}: {}", o.stderr);
+        assert_eq!(o.stderr.lines().count(), 1, "{}", o.stderr);
+        assert!(o.stderr.contains("is the input"), "{}", o.stderr);
+    }
+    assert_eq!(std::fs::read(&input).unwrap(), before, "input changed");
+    // `compare --figure` writes a PNG: an 8-bit PNG map as the input.
+    let png = dir.path().join("in.png");
+    small_latlong(&png);
+    let before = std::fs::read(&png).unwrap();
+    let p = png.to_str().unwrap();
+    let o = run(&["compare", p, "--figure", p, "--size", "8"]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(o.stderr.contains("is the input"), "{}", o.stderr);
+    assert_eq!(std::fs::read(&png).unwrap(), before, "input changed");
+}
+
+/// A small latlong map (64x32, constant) written as Radiance HDR.
+fn small_latlong(path: &Path) {
+    let img = Image {
+        width: 64,
+        height: 32,
+        data: vec![0.5; 64 * 32 * 3],
+    };
+    sh9_io::save(path, &img, &SaveOptions::default()).unwrap();
+}

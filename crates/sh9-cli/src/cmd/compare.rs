@@ -353,6 +353,7 @@ pub fn run(args: Args) -> Result<()> {
                 f.display()
             )));
         }
+        crate::input::refuse_output_onto_inputs(f, args.file.as_deref(), &args.env)?;
         sh9_io::check_writable(f)?;
     }
     let input = load_env(args.file.as_deref(), &args.env)?;

@@ -287,6 +287,7 @@ pub fn run(args: Args) -> Result<()> {
             args.output.display()
         );
     }
+    crate::input::refuse_output_onto_inputs(&args.output, args.file.as_deref(), &args.env)?;
     sh9_io::check_writable(&args.output)?;
     let input = load_env(args.file.as_deref(), &args.env)?;
     for w in &input.warnings {
