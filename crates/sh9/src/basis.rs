@@ -93,14 +93,21 @@ pub fn index_of_name(name: &str) -> Option<usize> {
 /// Precomputed constants, to evaluate the basis without recomputing square roots.
 #[derive(Clone, Copy, Debug)]
 pub struct BasisConsts {
+    /// [`k00`]: the constant `Y00`.
     pub k00: f64,
+    /// [`k1`]: the factor of y, z and x in `Y1-1`, `Y10`, `Y11`.
     pub k1: f64,
+    /// [`k2_mixed`]: the factor of xy, yz and xz in `Y2-2`, `Y2-1`, `Y21`.
     pub k2m: f64,
+    /// [`k20`]: the factor of `3z^2 - 1` in `Y20`.
     pub k20: f64,
+    /// [`k22`]: the factor of `x^2 - y^2` in `Y22`.
     pub k22: f64,
 }
 
 impl BasisConsts {
+    /// The constants computed from their closed forms (the same values as
+    /// [`consts`], bit for bit).
     pub fn new() -> Self {
         Self {
             k00: k00(),
@@ -140,6 +147,8 @@ pub fn consts() -> BasisConsts {
     BASIS
 }
 
+/// [`eval`] with the constants `k` passed in (RH2001 eq. 3); `d` must be
+/// a unit vector in the frame the coefficients are wanted in.
 #[inline(always)]
 pub fn eval_with(k: &BasisConsts, d: [f64; 3]) -> [f64; N_COEFFS] {
     let [x, y, z] = d;

@@ -12,16 +12,19 @@ use crate::basis::{self, N_COEFFS};
 /// input radiance times steradians.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct ShCoeffs {
+    /// `c[i][ch]`: coefficient `i` (index `l(l+1) + m`) of channel `ch`.
     pub c: [[f64; 3]; N_COEFFS],
 }
 
 impl ShCoeffs {
+    /// All 27 values zero (no light).
     pub const fn zero() -> Self {
         Self {
             c: [[0.0; 3]; N_COEFFS],
         }
     }
 
+    /// From `c[i][ch]`, coefficient-major as the field [`ShCoeffs::c`].
     pub fn from_array(c: [[f64; 3]; N_COEFFS]) -> Self {
         Self { c }
     }
@@ -45,14 +48,19 @@ impl ShCoeffs {
     }
 
     /// One channel's nine values.
+    ///
+    /// # Panics
+    /// When `ch > 2` (there are three channels).
     pub fn channel(&self, ch: usize) -> [f64; N_COEFFS] {
         std::array::from_fn(|i| self.c[i][ch])
     }
 
+    /// Every value times `s` (a change of unit or exposure: the map is linear).
     pub fn scaled(&self, s: f64) -> Self {
         self.map(|v| v * s)
     }
 
+    /// `f` applied to each of the 27 values.
     pub fn map(&self, mut f: impl FnMut(f64) -> f64) -> Self {
         let mut out = *self;
         for row in out.c.iter_mut() {
@@ -63,6 +71,8 @@ impl ShCoeffs {
         out
     }
 
+    /// The sum, value by value: the coefficients of the sum of two
+    /// environments (projection is linear).
     pub fn add(&self, other: &Self) -> Self {
         let mut out = *self;
         for (a, b) in out.c.iter_mut().zip(other.c.iter()) {

@@ -12,39 +12,68 @@ use std::fmt;
 #[non_exhaustive]
 pub enum Error {
     /// An image with no pixels.
-    EmptyImage { width: usize, height: usize },
+    EmptyImage {
+        /// Width in pixels (zero, or `height` is).
+        width: usize,
+        /// Height in pixels (zero, or `width` is).
+        height: usize,
+    },
     /// `3 * width * height` does not fit in `usize`.
-    SizeOverflow { width: usize, height: usize },
+    SizeOverflow {
+        /// Width in pixels.
+        width: usize,
+        /// Height in pixels.
+        height: usize,
+    },
     /// A pixel buffer of `len` floats where `width x height` RGB needs
     /// `3 * width * height`.
     BufferLength {
+        /// Number of `f32` values the buffer holds.
         len: usize,
+        /// Width in pixels the caller claimed.
         width: usize,
+        /// Height in pixels the caller claimed.
         height: usize,
     },
     /// The image's aspect ratio fits none of the layouts that can be
     /// detected (the caller must name the layout).
-    UnknownLayout { width: usize, height: usize },
+    UnknownLayout {
+        /// Width of the image in pixels.
+        width: usize,
+        /// Height of the image in pixels.
+        height: usize,
+    },
     /// The image's size does not fit the layout it was given; `need` says
     /// what the layout needs ("square", "2:1", ...).
     LayoutSize {
+        /// The layout that was asked for.
         kind: LayoutKind,
+        /// Width of the image in pixels.
         width: usize,
+        /// Height of the image in pixels.
         height: usize,
+        /// The shape that layout needs, in words ("square", "2:1", ...).
         need: &'static str,
     },
     /// An image and a layout of different sizes.
     ImageLayoutMismatch {
+        /// The image's `(width, height)` in pixels.
         image: (usize, usize),
+        /// The layout's kind.
         kind: LayoutKind,
+        /// The layout's `(width, height)` in texels.
         layout: (usize, usize),
     },
     /// Two texel maps that do not both hold one value per texel of the
     /// layout.
     MapLength {
+        /// Number of values in the approximate (SH) map.
         approx: usize,
+        /// Number of values in the exact (reference) map.
         exact: usize,
+        /// Width of the layout in texels.
         width: usize,
+        /// Height of the layout in texels.
         height: usize,
     },
     /// Even band 0 alone gives `E(n) < 0`: the mean radiance is negative,
@@ -55,7 +84,10 @@ pub enum Error {
     /// A rotation matrix with a NaN or infinite entry.
     NonFiniteMatrix,
     /// A matrix whose `|R^T R - I|` is `error`, above the 1e-6 accepted.
-    NotOrthogonal { error: f64 },
+    NotOrthogonal {
+        /// The largest entry of `|R^T R - I|` (unitless).
+        error: f64,
+    },
     /// An orthogonal matrix of determinant -1.
     Reflection,
     /// A progress callback asked to stop.

@@ -36,8 +36,10 @@ pub enum Frame {
 }
 
 impl Frame {
+    /// Every frame, in the order the front ends list them.
     pub const ALL: [Frame; 2] = [Frame::Probe, Frame::ThreeJs];
 
+    /// The frame's name in outputs (the `frame` field of `sh9.coeffs/1`).
     pub fn name(self) -> &'static str {
         match self {
             Frame::Probe => "probe",
@@ -45,6 +47,9 @@ impl Frame {
         }
     }
 
+    /// The frame a name (or alias, any case) stands for: "probe", "rh2001",
+    /// "paper", "debevec"; "threejs", "three", "yup", "y-up", "gltf".
+    /// `None` for any other name.
     pub fn from_name(s: &str) -> Option<Self> {
         match s.to_ascii_lowercase().as_str() {
             "probe" | "rh2001" | "paper" | "debevec" => Some(Frame::Probe),
@@ -70,16 +75,20 @@ impl Frame {
     }
 }
 
+/// The 3x3 identity matrix.
 pub const IDENTITY: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
+/// The matrix-vector product `m v` (`m` row-major).
 pub fn mat3_mul_vec(m: &Mat3, v: [f64; 3]) -> [f64; 3] {
     std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
 }
 
+/// The transpose `m^T` (the inverse of a rotation).
 pub fn transpose(m: &Mat3) -> Mat3 {
     std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]))
 }
 
+/// The matrix product `a b` (apply `b` first).
 pub fn mat3_mul(a: &Mat3, b: &Mat3) -> Mat3 {
     std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
 }

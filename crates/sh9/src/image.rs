@@ -5,8 +5,12 @@ use crate::error::Error;
 /// Linear RGB, 3 `f32` per pixel interleaved, row-major, top row first.
 #[derive(Clone, Copy, Debug)]
 pub struct ImageView<'a> {
+    /// Width in pixels.
     pub width: usize,
+    /// Height in pixels.
     pub height: usize,
+    /// `3 * width * height` floats, linear radiance (any unit), R G B per
+    /// pixel; [`ImageView::new`] checks the length.
     pub data: &'a [f32],
 }
 
@@ -35,6 +39,11 @@ impl<'a> ImageView<'a> {
         })
     }
 
+    /// The RGB value of pixel `(x, y)` (row 0 at the top).
+    ///
+    /// # Panics
+    /// When `(x, y)` lies outside the image (or `data` is shorter than
+    /// [`ImageView::new`] checks).
     #[inline(always)]
     pub fn pixel(&self, x: usize, y: usize) -> [f32; 3] {
         let i = 3 * (y * self.width + x);
@@ -42,6 +51,9 @@ impl<'a> ImageView<'a> {
     }
 
     /// One row as a slice of `3 * width` floats.
+    ///
+    /// # Panics
+    /// When `y >= height`.
     #[inline(always)]
     pub fn row(&self, y: usize) -> &'a [f32] {
         &self.data[3 * y * self.width..3 * (y + 1) * self.width]

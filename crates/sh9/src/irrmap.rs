@@ -48,8 +48,10 @@ pub enum Quantity {
 }
 
 impl Quantity {
+    /// Every quantity, in the order the front ends list them.
     pub const ALL: [Quantity; 2] = [Quantity::Irradiance, Quantity::Radiance];
 
+    /// The quantity's name in outputs and options ("irradiance", "radiance").
     pub fn name(self) -> &'static str {
         match self {
             Quantity::Irradiance => "irradiance",
@@ -57,6 +59,8 @@ impl Quantity {
         }
     }
 
+    /// The quantity a name (or alias, any case) stands for: "irradiance" or
+    /// "e"; "radiance", "e/pi" or "lambertian". `None` for any other name.
     pub fn from_name(s: &str) -> Option<Self> {
         match s.to_ascii_lowercase().as_str() {
             "irradiance" | "e" => Some(Quantity::Irradiance),
@@ -73,6 +77,7 @@ impl Quantity {
         }
     }
 
+    /// One-line definition with its unit, for outputs.
     pub fn description(self) -> &'static str {
         match self {
             Quantity::Irradiance => "irradiance E(n) = integral of L(l) max(n.l, 0) dl (input radiance units x sr)",
@@ -99,12 +104,16 @@ pub fn irradiance_values(c: &ShCoeffs, layout: &EnvLayout) -> Vec<[f64; 3]> {
 /// `quantity` in `layout`; zero where the layout holds no direction.
 pub fn irradiance_image(c: &ShCoeffs, layout: &EnvLayout, quantity: Quantity) -> Vec<f32> {
     let mut out = vec![0.0f32; 3 * layout.width() * layout.height()];
-    irradiance_image_into(c, layout, quantity, &mut out).expect("buffer sized for the layout");
+    fill_image(c, layout, quantity, &mut out);
     out
 }
 
 /// [`irradiance_image`] into a caller's buffer of `3 * width * height`
 /// floats (every element is written).
+///
+/// # Errors
+/// [`Error::BufferLength`] when `out` does not hold `3 * width * height`
+/// floats of the layout; `out` is then left untouched.
 pub fn irradiance_image_into(
     c: &ShCoeffs,
     layout: &EnvLayout,
@@ -119,6 +128,13 @@ pub fn irradiance_image_into(
             height: h,
         });
     }
+    fill_image(c, layout, quantity, out);
+    Ok(())
+}
+
+/// Writes every texel of `out`, which holds `3 * width * height` floats.
+fn fill_image(c: &ShCoeffs, layout: &EnvLayout, quantity: Quantity, out: &mut [f32]) {
+    let w = layout.width();
     let ms = matrices(c).map(|m| scale_matrix(&m, quantity.scale()));
     match layout {
         EnvLayout::LatLong(ll) => latlong(&ms, ll, out),
@@ -133,7 +149,6 @@ pub fn irradiance_image_into(
             });
         }
     }
-    Ok(())
 }
 
 fn scale_matrix(m: &Mat4, s: f64) -> Mat4 {

@@ -8,7 +8,7 @@
 //! This crate holds the mathematics and nothing else (no file, GPU or
 //! terminal I/O): the basis ([`basis`]), environment-map layouts with exact
 //! texel solid angles ([`layout`]), the projection ([`project`]), irradiance
-//! by the nine-term sum and by the 4x4 quadratic form ([`irradiance`]).
+//! by the nine-term sum and by the 4x4 quadratic form ([`irradiance`](mod@irradiance)).
 //!
 //! ## Conventions (see the README's Conventions section)
 //! - Frame: the RH2001 / Debevec light-probe frame — x right, y up, +z the
@@ -17,6 +17,8 @@
 //!   the Condon-Shortley phase, orthonormal on the sphere.
 //! - Projected values are raw `L_lm = integral L(w) Y_lm(w) dw`.
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
+#![warn(clippy::missing_errors_doc, clippy::missing_panics_doc)]
 
 pub mod basis;
 pub mod coeffs;

@@ -38,6 +38,7 @@ pub const REL_THRESHOLD: f64 = 0.01;
 /// Names of the four statistics rows.
 pub const CHANNELS: [&str; 4] = ["r", "g", "b", "luminance"];
 
+/// Rec. 709 luminance `Y` of a linear RGB value (same unit as `v`).
 pub fn luminance(v: [f64; 3]) -> f64 {
     REC709[0] * v[0] + REC709[1] * v[1] + REC709[2] * v[2]
 }
@@ -57,31 +58,41 @@ pub fn total_intensity(c: &ShCoeffs) -> [f64; 4] {
 /// The statistics of one channel (fractions, not percent).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ErrorStats {
+    /// `max |E_sh - E| / Phi`.
     pub max: f64,
-    /// The normal where `max` is reached.
+    /// The normal where `max` is reached (unit, in the map's frame).
     pub max_dir: [f64; 3],
+    /// Solid-angle weighted mean of `|E_sh - E|`, over `Phi`.
     pub mean: f64,
+    /// Solid-angle weighted root mean square of `E_sh - E`, over `Phi`.
     pub rms: f64,
+    /// Largest `|E_sh - E| / E` where `E > REL_THRESHOLD * max E`.
     pub rel_max: f64,
+    /// Weighted mean of `|E_sh - E| / E` over the same normals (0 if none).
     pub rel_mean: f64,
+    /// Fraction of the sphere of normals, by solid angle, where `E_sh < 0`.
     pub negative_fraction: f64,
+    /// Number of texels (or samples) where `E_sh < 0`.
     pub negative_texels: usize,
 }
 
 /// Statistics for R, G, B and luminance (index as [`CHANNELS`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ErrorReport {
+    /// The statistics of R, G, B and luminance.
     pub stats: [ErrorStats; 4],
     /// Phi per row, see the module docs.
     pub total_intensity: [f64; 4],
     /// The largest exact E per row.
     pub exact_max: [f64; 4],
-    /// Texels compared and their solid-angle sum.
+    /// Texels (or samples) compared.
     pub texels: usize,
+    /// Their solid-angle sum in sr (4 pi for a whole map).
     pub solid_angle: f64,
 }
 
 impl ErrorReport {
+    /// The luminance row, `stats[3]`.
     pub fn luminance(&self) -> &ErrorStats {
         &self.stats[3]
     }
@@ -91,6 +102,10 @@ impl ErrorReport {
 /// [`crate::irrmap::irradiance_values`] and
 /// [`crate::reference::reference_map`] produce them); `phi` from
 /// [`total_intensity`].
+///
+/// # Errors
+/// [`Error::MapLength`] unless both maps hold one value per texel of
+/// `layout`.
 pub fn compare_maps(
     approx: &[[f64; 3]],
     exact: &[[f64; 3]],

@@ -35,6 +35,7 @@ pub struct Accumulator {
 }
 
 impl Accumulator {
+    /// An empty accumulator: zero sums, no samples.
     pub fn new() -> Self {
         Self::default()
     }

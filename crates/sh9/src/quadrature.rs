@@ -44,6 +44,8 @@ pub struct GaussRule {
 }
 
 impl GaussRule {
+    /// The `n`-point Gauss-Legendre rule on [-1, 1] (exact for polynomials
+    /// of degree `2n - 1`).
     pub fn new(n: usize) -> Self {
         let (x, w) = gauss_legendre(n);
         Self { x, w }

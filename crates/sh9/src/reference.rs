@@ -48,7 +48,9 @@ pub const NORMALS_PER_TASK: usize = 16;
 pub trait Real:
     Copy + Send + Sync + Default + Add<Output = Self> + Mul<Output = Self> + PartialOrd
 {
+    /// `v` rounded to this type.
     fn from_f64(v: f64) -> Self;
+    /// The value widened (exactly) to `f64`.
     fn to_f64(self) -> f64;
 }
 
@@ -77,7 +79,9 @@ impl Real for f64 {
 /// [`LANES`] texels: `w[axis][lane] = l * dOmega`, `l[channel][lane] = L`.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Chunk<T> {
+    /// `w[axis][lane]`: the texel-centre direction times its solid angle (sr).
     pub w: [[T; LANES]; 3],
+    /// `l[channel][lane]`: the texel's radiance (input units).
     pub l: [[T; LANES]; 3],
 }
 
@@ -123,6 +127,7 @@ impl<T: Real> Texels<T> {
         self.count
     }
 
+    /// True when no texel has a non-zero solid angle.
     pub fn is_empty(&self) -> bool {
         self.count == 0
     }
@@ -132,6 +137,7 @@ impl<T: Real> Texels<T> {
         self.solid_angle_sum
     }
 
+    /// The texels, [`LANES`] to a chunk, the last one zero-padded.
     pub fn chunks(&self) -> &[Chunk<T>] {
         &self.chunks
     }
@@ -215,6 +221,9 @@ impl std::error::Error for Cancelled {}
 /// brute-force sum, calling `progress(k)` after each task of `k` normals;
 /// when it returns `false` the remaining tasks are skipped and the result
 /// is `Err(Cancelled)`. Multithreaded with rayon (feature `parallel`).
+///
+/// # Errors
+/// [`Cancelled`] when `progress` returned `false`.
 pub fn irradiance_at_with<T: Real>(
     texels: &Texels<T>,
     normals: &[[f64; 3]],
@@ -269,6 +278,9 @@ pub fn irradiance_at_f64(texels: &Texels<f64>, normals: &[[f64; 3]]) -> Vec<[f64
 
 /// Brute-force irradiance of the map `img` (laid out as `layout`) at each
 /// unit normal, in the frame of the layout (sh9's canonical frame).
+///
+/// # Errors
+/// [`Error::ImageLayoutMismatch`] when `img` is not the size of `layout`.
 pub fn reference_irradiance(
     img: &ImageView,
     layout: &EnvLayout,
@@ -297,6 +309,9 @@ pub fn map_normals(out: &EnvLayout) -> (Vec<usize>, Vec<[f64; 3]>) {
 /// Brute-force irradiance map: E at every texel of the layout `out`, row
 /// major, `[0, 0, 0]` where `out` holds no direction, with progress and
 /// cancellation as in [`irradiance_at_with`].
+///
+/// # Errors
+/// [`Cancelled`] when `progress` returned `false`.
 pub fn reference_map_with(
     texels: &Texels<f32>,
     out: &EnvLayout,
@@ -313,6 +328,9 @@ pub fn reference_map_with(
 
 /// Brute-force irradiance map of `img` in the layout `out` (see
 /// [`reference_map_with`]).
+///
+/// # Errors
+/// [`Error::ImageLayoutMismatch`] when `img` is not the size of `layout`.
 pub fn reference_map(
     img: &ImageView,
     layout: &EnvLayout,

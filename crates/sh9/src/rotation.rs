@@ -107,6 +107,7 @@ pub fn orthogonality_error(r: &Mat3) -> f64 {
     e
 }
 
+/// The determinant of `r` (+1 for a rotation, -1 for a reflection).
 pub fn det(r: &Mat3) -> f64 {
     r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
         - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])

@@ -21,16 +21,22 @@ use crate::irradiance::{irradiance, irradiance_coeffs};
 use crate::ringing::min_irradiance;
 use std::f64::consts::PI;
 
+/// A window family (the formulas are in the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Window {
+    /// `w_l = (1 + cos(pi l / w)) / 2`.
     Hann,
+    /// `w_l = sinc(pi l / w)`.
     Lanczos,
+    /// `w_l = sinc(pi l / w)^4` (Filament cmgen's window).
     Sinc4,
 }
 
 impl Window {
+    /// Every family, in the order names and help list them.
     pub const ALL: [Window; 3] = [Window::Hann, Window::Lanczos, Window::Sinc4];
 
+    /// The family's name in outputs and options ("hann", "lanczos", "sinc4").
     pub fn name(self) -> &'static str {
         match self {
             Window::Hann => "hann",
@@ -39,6 +45,8 @@ impl Window {
         }
     }
 
+    /// The family a name (or alias, any case) stands for: "hann" or
+    /// "hanning", "lanczos" or "sinc", "sinc4". `None` for any other name.
     pub fn from_name(s: &str) -> Option<Self> {
         match s.to_ascii_lowercase().as_str() {
             "hann" | "hanning" => Some(Window::Hann),
@@ -92,6 +100,8 @@ pub struct Change {
     pub max_rel_diff: f64,
 }
 
+/// How much the window that turned `before` into `after` changed the
+/// irradiance (both raw `L_lm`; see [`Change`] for the measures).
 pub fn change(before: &ShCoeffs, after: &ShCoeffs) -> Change {
     let eb = irradiance_coeffs(before);
     let ea = irradiance_coeffs(after);
@@ -128,7 +138,9 @@ pub fn change(before: &ShCoeffs, after: &ShCoeffs) -> Change {
 pub struct AutoWindow {
     /// The cutoff chosen; `None` when E(n) >= 0 already (no window applied).
     pub cutoff: Option<f64>,
+    /// The windowed coefficients (raw `L_lm`; the input when `cutoff` is `None`).
     pub coeffs: ShCoeffs,
+    /// How much the window changed the irradiance (zero when none was applied).
     pub change: Change,
 }
 

@@ -5,38 +5,70 @@ use std::fmt;
 
 /// Why a fit could not be made.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum FitError {
     /// Two images that must match pixel for pixel do not.
     SizeMismatch {
+        /// Which image is the wrong size ("normals", "mask", ...).
         what: &'static str,
+        /// The radiance image's `(width, height)` in pixels.
         expected: (usize, usize),
+        /// The other image's `(width, height)` in pixels.
         got: (usize, usize),
     },
     /// An image buffer does not hold `3 * width * height` floats (or a
     /// mask `width * height` entries).
-    BadBuffer { what: &'static str, reason: String },
+    BadBuffer {
+        /// Which buffer ("radiance", "normals", "mask").
+        what: &'static str,
+        /// What is wrong with it, in words.
+        reason: String,
+    },
     /// No pixel survived the mask, the surface test and the pixel policy.
     NoPixels(Exclusions),
     /// Fewer usable pixels than unknowns.
-    TooFewPixels { used: usize, needed: usize },
+    TooFewPixels {
+        /// Pixels that survived every exclusion.
+        used: usize,
+        /// Pixels the fit needs (at least the number of unknowns).
+        needed: usize,
+    },
     /// Normals that are neither unit length nor zero (zero marks "no
     /// surface" and is skipped).
     NonUnitNormals {
+        /// How many normals are neither unit length nor zero.
         count: usize,
+        /// `(x, y)` pixel of the first of them (top row is `y = 0`).
         first: (usize, usize),
+        /// That normal's Euclidean length.
         length: f64,
     },
     /// The sphere's circle does not lie inside the image.
     CircleOutside {
+        /// `[centre x, centre y, radius]` in pixels (pixel edges at
+        /// integers, so the top-left pixel's centre is `(0.5, 0.5)`).
         circle: [f64; 3],
+        /// Image width in pixels.
         width: usize,
+        /// Image height in pixels.
         height: usize,
     },
     /// A parameter out of its range (radius, field of view, albedo, lambda...).
-    BadParameter { name: &'static str, reason: String },
+    BadParameter {
+        /// The parameter's name as the API spells it ("radius", "albedo", ...).
+        name: &'static str,
+        /// Why its value was refused, in words.
+        reason: String,
+    },
     /// The normals do not determine the nine coefficients (all normals in a
     /// small cone, a plane...): condition number above the limit.
-    IllConditioned { condition: f64, limit: f64 },
+    IllConditioned {
+        /// Ratio of the largest to the smallest singular value of the
+        /// weighted design matrix (infinite when it is singular).
+        condition: f64,
+        /// The largest condition number accepted without regularisation.
+        limit: f64,
+    },
 }
 
 /// Pixels left out of a fit, by reason.
@@ -57,6 +89,7 @@ pub struct Exclusions {
 }
 
 impl Exclusions {
+    /// Pixels left out for any reason (the sum of the five counts).
     pub fn total(&self) -> usize {
         self.masked + self.clipped + self.black + self.nonfinite + self.other
     }

@@ -30,7 +30,11 @@ use std::f64::consts::PI;
 /// `A_l` (pi, 2pi/3 x3, pi/4 x5), because the `Y_lm` are orthonormal.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Conditioning {
+    /// Singular values of the weighted design, largest first (radiance per
+    /// unit `L_lm`, so `pi` for `L00` over the full sphere).
     pub singular_values: [f64; N_COEFFS],
+    /// `singular_vectors[k]` is the unit combination of `L00 .. L22` that
+    /// belongs to `singular_values[k]`.
     pub singular_vectors: [[f64; N_COEFFS]; N_COEFFS],
     /// Largest over smallest singular value.
     pub condition: f64,
@@ -46,6 +50,7 @@ pub struct Residuals {
     pub rms: [f64; 3],
     /// `rms` over the mean radiance.
     pub relative_rms: [f64; 3],
+    /// Largest `|b_i - x_i . L|` over the used pixels.
     pub max_abs: [f64; 3],
     /// The noise estimate behind the standard errors.
     pub sigma: [f64; 3],
@@ -62,7 +67,9 @@ pub struct Fit {
     pub coeffs: ShCoeffs,
     /// One standard error per coefficient (same units).
     pub std_errors: ShCoeffs,
+    /// How well the fitted model reproduces the pixels.
     pub residuals: Residuals,
+    /// How well the normals determine the coefficients.
     pub conditioning: Conditioning,
     /// Pixels used.
     pub used: usize,
@@ -187,6 +194,14 @@ fn residuals_of(samples: &[Sample], ch: usize, scale: f64, l: &[f64; N_COEFFS]) 
 
 /// Fits the nine coefficients per channel to `samples` (see the module
 /// documentation for the model and [`FitOptions`] for the choices).
+///
+/// # Errors
+/// [`FitError::BadParameter`] when `opts` is out of range (see
+/// [`FitOptions::validate`]) or a sample has a non-positive or non-finite
+/// weight or a non-finite radiance; [`FitError::TooFewPixels`] for fewer
+/// than nine samples; [`FitError::IllConditioned`] when the condition
+/// number exceeds [`FitOptions::max_condition`] without Tikhonov
+/// regularisation, or the system is singular.
 pub fn fit(samples: &[Sample], opts: &FitOptions) -> Result<Fit, FitError> {
     opts.validate()?;
     if samples.len() < N_COEFFS {

@@ -17,6 +17,7 @@
 /// columns (the unknowns, then right-hand sides), built one row at a time.
 #[derive(Clone, Debug)]
 pub struct StreamingQr<const N: usize> {
+    /// The factor so far, row-major; entries below the diagonal stay zero.
     pub r: [[f64; N]; N],
 }
 

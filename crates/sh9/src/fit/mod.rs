@@ -9,7 +9,7 @@
 //!
 //! `B(n) = rho / pi * E(n) = rho / pi * sum_lm A_l L_lm Y_lm(n)`
 //!
-//! (RH2001 eq. 7-8, [`crate::irradiance`]), linear in the 27 unknowns
+//! (RH2001 eq. 7-8, [`crate::irradiance`](mod@crate::irradiance)), linear in the 27 unknowns
 //! `L_lm` (nine per channel). The estimator is weighted linear least
 //! squares, each pixel weighted by the solid angle of normals it covers
 //! ([`samples`]), solved by QR ([`linalg`]); options: a Huber robust fit by
@@ -82,6 +82,7 @@ impl Default for Robust {
 /// a thousand times worse than average and leaves the others alone.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tikhonov {
+    /// Dimensionless strength (0 leaves the fit unregularised).
     pub lambda: f64,
     /// Raw L_lm to shrink toward ([`ShCoeffs::zero`] for "toward zero").
     pub prior: ShCoeffs,
@@ -90,8 +91,11 @@ pub struct Tikhonov {
 /// How to fit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FitOptions {
+    /// The surface's albedo, or the choice to fit the lighting of a white one.
     pub albedo: Albedo,
+    /// Huber reweighting of outliers, or plain least squares (`None`).
     pub robust: Option<Robust>,
+    /// Regularisation toward a prior, or none.
     pub tikhonov: Option<Tikhonov>,
     /// Refuse an unregularised fit whose condition number exceeds this.
     pub max_condition: f64,
@@ -113,6 +117,11 @@ impl Default for FitOptions {
 
 impl FitOptions {
     /// Checks the parameters' ranges.
+    ///
+    /// # Errors
+    /// [`FitError::BadParameter`] for an albedo outside (0, 1] ("albedo"),
+    /// a robust `k` that is not a positive number ("robust k"), or a
+    /// negative or non-finite Tikhonov `lambda` or prior ("lambda").
     pub fn validate(&self) -> Result<(), FitError> {
         if let Albedo::Known(a) = self.albedo {
             if a.iter().any(|&v| !(v.is_finite() && v > 0.0 && v <= 1.0)) {

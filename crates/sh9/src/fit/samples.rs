@@ -43,9 +43,13 @@ impl Default for PixelPolicy {
 /// The usable pixels of an image and what was left out.
 #[derive(Clone, Debug, Default)]
 pub struct SampleSet {
+    /// The usable pixels, in row-major image order.
     pub samples: Vec<Sample>,
+    /// Pixels left out, by reason.
     pub excluded: Exclusions,
+    /// Width of the image the samples came from, in pixels.
     pub width: usize,
+    /// Height of that image, in pixels.
     pub height: usize,
 }
 
@@ -92,6 +96,13 @@ fn finish(set: SampleSet) -> Result<SampleSet, FitError> {
 /// The samples of a sphere image. Pixels whose centre lies within `rim`
 /// pixels of the outline are left out (their normals are the least certain
 /// and, in a photograph, their colour mixes with the background).
+///
+/// # Errors
+/// [`FitError::SizeMismatch`] when `geom` was made for another image size;
+/// [`FitError::BadBuffer`] for a mask without one entry per pixel;
+/// [`FitError::BadParameter`] for a `rim` that is negative, non-finite or
+/// not below the radius; [`FitError::NoPixels`] or
+/// [`FitError::TooFewPixels`] when fewer than nine pixels survive.
 pub fn sphere_samples(
     img: &ImageView,
     geom: &SphereGeometry,
@@ -153,6 +164,13 @@ pub const UNIT_TOLERANCE: f64 = 0.02;
 /// equally among its pixels, so a large flat region counts as the one
 /// direction it is. The number of bins follows the pixel count (about
 /// eight pixels per bin of a full sphere, between 128 and 8192 bins).
+///
+/// # Errors
+/// [`FitError::SizeMismatch`] when `normals` and `img` differ in size;
+/// [`FitError::BadBuffer`] for a mask without one entry per pixel;
+/// [`FitError::NonUnitNormals`] when some normal is neither zero nor unit
+/// length (to the tolerance above); [`FitError::NoPixels`] or
+/// [`FitError::TooFewPixels`] when fewer than nine pixels survive.
 pub fn buffer_samples(
     img: &ImageView,
     normals: &ImageView,

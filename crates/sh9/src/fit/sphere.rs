@@ -16,8 +16,11 @@ use super::error::FitError;
 /// The ball's outline in the image, in pixels (continuous coordinates).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Circle {
+    /// Centre, pixels from the image's left edge.
     pub cx: f64,
+    /// Centre, pixels from the image's top edge.
     pub cy: f64,
+    /// Radius of the outline in pixels.
     pub r: f64,
 }
 
@@ -30,15 +33,22 @@ pub enum SphereCamera {
     /// A pinhole camera looking along -z with this vertical field of view
     /// (degrees), square pixels, the optical axis through the image centre
     /// (`sh9 render`'s camera).
-    Perspective { fov_y_deg: f64 },
+    Perspective {
+        /// Vertical field of view of the whole image, in degrees (0..180).
+        fov_y_deg: f64,
+    },
 }
 
 /// A sphere in an image, ready to give normals.
 #[derive(Clone, Debug)]
 pub struct SphereGeometry {
+    /// The ball's outline in the image.
     pub circle: Circle,
+    /// The projection the image was taken with.
     pub camera: SphereCamera,
+    /// Image width in pixels.
     pub width: usize,
+    /// Image height in pixels.
     pub height: usize,
     /// Perspective: unit direction to the centre, and the sine of the
     /// angular radius (the sphere is placed at distance 1).
@@ -58,6 +68,12 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 impl SphereGeometry {
     /// Checks the circle (finite, radius >= 2 px, entirely inside the image
     /// to half a pixel) and the field of view (0 < fov < 180).
+    ///
+    /// # Errors
+    /// [`FitError::BadParameter`] for a non-finite circle, a radius under
+    /// 2 pixels (`name` "circle") or a field of view outside (0, 180)
+    /// degrees ("fov"); [`FitError::CircleOutside`] when the circle leaves
+    /// the `width x height` image by more than half a pixel.
     pub fn new(
         circle: Circle,
         camera: SphereCamera,

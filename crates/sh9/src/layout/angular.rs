@@ -13,6 +13,7 @@ use super::{normalize, Layout, LayoutKind, PixelPos};
 use std::f64::consts::PI;
 use std::sync::Arc;
 
+/// An `n x n` angular light probe with its exact texel solid angles.
 #[derive(Clone, Debug)]
 pub struct Angular {
     n: usize,
@@ -50,6 +51,8 @@ impl Angular {
         self.tables.row(y)
     }
 
+    /// The layout of an `n x n` probe; builds the direction and exact
+    /// solid-angle tables (O(n^2) work, shared by clones).
     pub fn new(n: usize) -> Self {
         Self {
             n,

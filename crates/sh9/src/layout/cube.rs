@@ -37,17 +37,26 @@
 
 use super::{normalize, Layout, LayoutKind, PixelPos};
 
+/// One face of a cube map, named by the axis its centre looks along (the
+/// table above gives its directions).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum CubeFace {
+    /// +X, file name `px`.
     PX = 0,
+    /// -X, file name `nx`.
     NX = 1,
+    /// +Y (up), file name `py`.
     PY = 2,
+    /// -Y (down), file name `ny`.
     NY = 3,
+    /// +Z (the probe centre), file name `pz`.
     PZ = 4,
+    /// -Z, file name `nz`.
     NZ = 5,
 }
 
 impl CubeFace {
+    /// The six faces in file order `px nx py ny pz nz` (the discriminants).
     pub const ALL: [CubeFace; 6] = [
         CubeFace::PX,
         CubeFace::NX,
@@ -102,8 +111,11 @@ impl CubeFace {
 /// How six faces are placed in one image.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CubeArrangement {
+    /// Vertical cross, `3f x 4f`, -Z at the bottom rotated 180 degrees.
     VCross,
+    /// Horizontal cross, `4f x 3f`.
     HCross,
+    /// The faces stacked top to bottom, `f x 6f`, in file order.
     Stacked,
 }
 
@@ -175,6 +187,8 @@ fn corner_area(x: f64, y: f64) -> f64 {
 }
 
 impl CubeLayout {
+    /// The layout of `arr` with faces of `f x f` pixels; computes the exact
+    /// solid angle of every face texel (O(f^2) work).
     pub fn new(arr: CubeArrangement, f: usize) -> Self {
         let (gc, gr) = arr.grid();
         let mut cells = vec![None; gc * gr];
@@ -216,6 +230,7 @@ impl CubeLayout {
         self.f
     }
 
+    /// How the faces are placed in the image.
     pub fn arrangement(&self) -> CubeArrangement {
         self.arr
     }

@@ -21,6 +21,8 @@
 use super::{Layout, LayoutKind, PixelPos};
 use std::f64::consts::PI;
 
+/// A `w x h` latitude-longitude map with its exact row solid angles and
+/// the per-row and per-column basis integrals of the fast projection.
 #[derive(Clone, Debug)]
 pub struct LatLong {
     w: usize,
@@ -41,10 +43,15 @@ pub struct LatLong {
 /// `cos^2 = (b - a)/2 + (sin 2b - sin 2a)/4`, `sin cos = (sin^2 b - sin^2 a)/2`.
 #[derive(Clone, Debug)]
 pub struct ColumnIntegrals {
+    /// Width of every column in radians, `2 pi / W` (the integral of 1).
     pub dphi: f64,
+    /// Per column, the integral of `cos phi`.
     pub cos: Vec<f64>,
+    /// Per column, the integral of `sin phi`.
     pub sin: Vec<f64>,
+    /// Per column, the integral of `cos^2 phi`.
     pub cos2: Vec<f64>,
+    /// Per column, the integral of `sin phi cos phi`.
     pub sincos: Vec<f64>,
 }
 
@@ -55,15 +62,23 @@ pub struct ColumnIntegrals {
 /// `psc = (st1^3 - st0^3) / 3`, `pcc = (ct0^3 - ct1^3) / 3`, `pss = p1 - pcc`.
 #[derive(Clone, Copy, Debug)]
 pub struct RowIntegrals {
+    /// `f = 1`: `cos t0 - cos t1`, the row's solid angle per radian of azimuth.
     pub p1: f64,
+    /// `f = cos theta`.
     pub pc: f64,
+    /// `f = sin theta`.
     pub ps: f64,
+    /// `f = sin theta cos theta`.
     pub psc: f64,
+    /// `f = sin^2 theta`.
     pub pss: f64,
+    /// `f = cos^2 theta`.
     pub pcc: f64,
 }
 
 impl LatLong {
+    /// The layout of a `w x h` map (any size; 2:1 is the usual one) and its
+    /// exact tables (O(w + h) work).
     pub fn new(w: usize, h: usize) -> Self {
         let col = (0..w)
             .map(|x| {

@@ -14,6 +14,7 @@ use super::disc::{self, RadialMap};
 use super::{normalize, Layout, LayoutKind, PixelPos};
 use std::sync::Arc;
 
+/// An `n x n` mirror-ball photograph with its exact texel solid angles.
 #[derive(Clone, Debug)]
 pub struct MirrorBall {
     n: usize,
@@ -42,6 +43,8 @@ impl MirrorBall {
         self.tables.row(y)
     }
 
+    /// The layout of an `n x n` ball image; builds the direction and exact
+    /// solid-angle tables (O(n^2) work, shared by clones).
     pub fn new(n: usize) -> Self {
         Self {
             n,

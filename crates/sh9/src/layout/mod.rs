@@ -41,6 +41,7 @@ pub enum LayoutKind {
 }
 
 impl LayoutKind {
+    /// Every layout, in the order names and help list them.
     pub const ALL: [LayoutKind; 6] = [
         LayoutKind::LatLong,
         LayoutKind::Angular,
@@ -109,17 +110,23 @@ impl LayoutKind {
 /// whether x wraps around (latlong).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PixelPos {
+    /// Continuous column, pixel edges at integers (texel `x` spans `[x, x+1)`).
     pub x: f64,
+    /// Continuous row from the top, pixel edges at integers.
     pub y: f64,
     /// `[x0, y0, x1, y1)` in whole texels.
     pub region: [usize; 4],
+    /// True when the lookup wraps around horizontally (latlong's seam).
     pub wrap_x: bool,
 }
 
 /// One environment-map layout at one resolution.
 pub trait Layout: Send + Sync {
+    /// Which layout this is.
     fn kind(&self) -> LayoutKind;
+    /// Image width in texels.
     fn width(&self) -> usize;
+    /// Image height in texels.
     fn height(&self) -> usize;
 
     /// Unit direction through the centre of texel `(x, y)`; `None` for texels
@@ -152,9 +159,13 @@ pub trait Layout: Send + Sync {
 /// Any of sh9's layouts, as one concrete type.
 #[derive(Clone, Debug)]
 pub enum EnvLayout {
+    /// [`LayoutKind::LatLong`].
     LatLong(LatLong),
+    /// [`LayoutKind::Angular`].
     Angular(Angular),
+    /// [`LayoutKind::MirrorBall`].
     MirrorBall(MirrorBall),
+    /// [`LayoutKind::VCross`], [`LayoutKind::HCross`] or [`LayoutKind::Faces`].
     Cube(CubeLayout),
 }
 

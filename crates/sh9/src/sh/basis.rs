@@ -84,12 +84,16 @@ impl Basis {
         }
     }
 
+    /// The number of bands the constants cover.
     pub fn bands(&self) -> usize {
         self.bands
     }
 
     /// All `bands^2` values `Y_lm(d)` at a unit direction `d`, written into
     /// `out[index(l, m)]`. `d` is not renormalised.
+    ///
+    /// # Panics
+    /// When `out` is shorter than `bands^2`.
     #[inline]
     pub fn eval(&self, d: [f64; 3], out: &mut [f64]) {
         let [x, y, z] = d;

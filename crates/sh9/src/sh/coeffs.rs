@@ -9,11 +9,16 @@ use crate::coeffs::ShCoeffs;
 #[derive(Clone, Debug, PartialEq)]
 pub struct ShN {
     bands: usize,
+    /// `c[i][ch]`: coefficient `i` of channel `ch`, `bands^2` rows (keep
+    /// that length when editing it in place).
     pub c: Vec<[f64; 3]>,
 }
 
 impl ShN {
     /// All zero; `bands` in 1 ..= [`super::MAX_BANDS`].
+    ///
+    /// # Errors
+    /// [`BandsError::OutOfRange`] for any other band count.
     pub fn zero(bands: usize) -> Result<Self, BandsError> {
         check_bands(bands)?;
         Ok(Self {
@@ -23,6 +28,11 @@ impl ShN {
     }
 
     /// From rows in storage order; the length must be a square `N^2`.
+    ///
+    /// # Errors
+    /// [`BandsError::NotSquare`] when the length is not a square,
+    /// [`BandsError::OutOfRange`] when `N` is 0 or above
+    /// [`super::MAX_BANDS`].
     pub fn from_rows(c: Vec<[f64; 3]>) -> Result<Self, BandsError> {
         let bands = (c.len() as f64).sqrt().round() as usize;
         if bands * bands != c.len() {
@@ -40,6 +50,7 @@ impl ShN {
         }
     }
 
+    /// The number of bands `N` (degrees `l = 0 .. N - 1`).
     pub fn bands(&self) -> usize {
         self.bands
     }
@@ -54,6 +65,10 @@ impl ShN {
     }
 
     /// The first `bands` bands (truncation), or zero-padded to `bands`.
+    ///
+    /// # Errors
+    /// [`BandsError::OutOfRange`] when `bands` is 0 or above
+    /// [`super::MAX_BANDS`].
     pub fn with_bands(&self, bands: usize) -> Result<Self, BandsError> {
         let mut out = Self::zero(bands)?;
         for (o, v) in out.c.iter_mut().zip(self.c.iter()) {
@@ -63,6 +78,9 @@ impl ShN {
     }
 
     /// Every value of band `l` multiplied by `f(l)`.
+    ///
+    /// # Panics
+    /// When [`ShN::c`] was shortened below `bands^2` rows by hand.
     pub fn scale_bands(&self, mut f: impl FnMut(usize) -> f64) -> Self {
         let mut out = self.clone();
         for l in 0..self.bands {
@@ -77,9 +95,13 @@ impl ShN {
     }
 
     /// `sum_lm c_lm Y_lm(d)` per channel: the band-limited function these
-    /// coefficients stand for (radiance for raw `L_lm`).
+    /// coefficients stand for (radiance for raw `L_lm`). `y` is scratch
+    /// space. The sum runs over the bands both `basis` and `self` have:
+    /// coefficients above the basis's bands are left out.
     pub fn eval(&self, basis: &Basis, d: [f64; 3], y: &mut Vec<f64>) -> [f64; 3] {
-        y.resize(self.c.len(), 0.0);
+        // Sized for the basis, not the coefficients: a basis of more bands
+        // used to slice past the end of `y` and panic.
+        y.resize(basis.bands() * basis.bands(), 0.0);
         basis.eval(d, y);
         let mut out = [0.0; 3];
         for (yi, row) in y.iter().zip(self.c.iter()) {
@@ -90,6 +112,7 @@ impl ShN {
         out
     }
 
+    /// True when every value is finite.
     pub fn is_finite(&self) -> bool {
         self.c.iter().flatten().all(|v| v.is_finite())
     }

@@ -4,17 +4,27 @@ use std::fmt;
 
 /// Why a general-degree operation was refused.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum BandsError {
     /// A band count outside 1 ..= [`super::MAX_BANDS`].
-    OutOfRange { bands: usize },
+    OutOfRange {
+        /// The band count that was asked for.
+        bands: usize,
+    },
     /// The image does not have the layout's size.
     SizeMismatch {
+        /// The layout's name (as [`crate::LayoutKind::name`] spells it).
         layout: &'static str,
+        /// The image's `(width, height)` in pixels.
         image: (usize, usize),
+        /// The layout's `(width, height)` in texels.
         expected: (usize, usize),
     },
     /// A coefficient list whose length is not a square `N^2`.
-    NotSquare { len: usize },
+    NotSquare {
+        /// Number of coefficients per channel that was given.
+        len: usize,
+    },
 }
 
 impl fmt::Display for BandsError {

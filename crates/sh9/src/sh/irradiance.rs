@@ -57,6 +57,7 @@ pub struct Evaluator {
 }
 
 impl Evaluator {
+    /// An evaluator of `bands` bands (its basis constants and scratch).
     pub fn new(bands: usize) -> Self {
         Self {
             basis: Basis::new(bands),
@@ -64,7 +65,8 @@ impl Evaluator {
         }
     }
 
-    /// `sum c_lm Y_lm(d)` for coefficients of at most the evaluator's bands.
+    /// `sum c_lm Y_lm(d)` over the bands both `c` and the evaluator have
+    /// (see [`ShN::eval`]).
     pub fn eval(&mut self, c: &ShN, d: [f64; 3]) -> [f64; 3] {
         c.eval(&self.basis, d, &mut self.y)
     }
@@ -112,5 +114,27 @@ mod tests {
         for l in 0..3 {
             assert_eq!(a_l(l), crate::irradiance::A[l]);
         }
+    }
+
+    /// Regression: an evaluator of more bands than the coefficients sliced
+    /// its scratch buffer past the end and panicked. The extra bands now
+    /// contribute nothing, so the result equals the evaluator of the
+    /// coefficients' own bands (both sums are term for term the same).
+    #[test]
+    fn evaluator_of_more_bands_than_the_coefficients_does_not_panic() {
+        let mut rows = vec![[0.0; 3]; 9];
+        for (i, r) in rows.iter_mut().enumerate() {
+            *r = [1.0 + i as f64, -0.5 * i as f64, 0.25];
+        }
+        let c = ShN::from_rows(rows).unwrap();
+        let d = [0.6, 0.0, 0.8];
+        let wide = Evaluator::new(6).eval(&c, d);
+        let own = Evaluator::new(3).eval(&c, d);
+        assert_eq!(wide, own);
+        // Fewer bands than the coefficients: the higher ones are left out,
+        // so two bands see only L00 and the l = 1 row.
+        let two = Evaluator::new(2).eval(&c, d);
+        let low = ShN::from_rows(c.c[..4].to_vec()).unwrap();
+        assert_eq!(two, Evaluator::new(2).eval(&low, d));
     }
 }

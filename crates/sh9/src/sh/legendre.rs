@@ -23,7 +23,7 @@
 //!
 //! valid from `l = m` (where `J_{m-1}^m = 0`). The seed is
 //! `J_m^m = (2m - 1)!! integral sin^(m+1) t dt` over the polar interval
-//! (`z = cos t`), see [`sin_power_integral`].
+//! (`z = cos t`), see `sin_power_integral`.
 //! Checked against Gauss-Legendre quadrature in the tests.
 
 /// `P_l^m(z)` for all `m <= l < bands`, stored at `l (l + 1) / 2 + m`

@@ -16,7 +16,7 @@
 //! - storage index `l (l + 1) + m` (so the first nine are RH2001's order).
 //!
 //! Pieces: [`basis`] (evaluation by recurrence), [`legendre`] (associated
-//! Legendre functions and their exact integrals), [`project`] (projection of
+//! Legendre functions and their exact integrals), [`project`](mod@project) (projection of
 //! every layout), [`irradiance`] (Funk-Hecke `A_l` for every l, irradiance
 //! and radiance reconstruction), [`rotate`] (Ivanic-Ruedenberg), [`window`].
 
@@ -78,6 +78,9 @@ pub fn name(i: usize) -> String {
 }
 
 /// Checks a band count: 1 ..= [`MAX_BANDS`].
+///
+/// # Errors
+/// [`BandsError::OutOfRange`] for any other count.
 pub fn check_bands(bands: usize) -> Result<usize, BandsError> {
     if (1..=MAX_BANDS).contains(&bands) {
         Ok(bands)

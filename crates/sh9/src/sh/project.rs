@@ -6,7 +6,7 @@
 //! - **l <= 2** always comes from the nine-coefficient fast path, so the
 //!   first nine of any `N` are today's nine bit for bit.
 //! - **l >= 3**, latlong: the basis integrated exactly over each texel
-//!   ([`super::latlong`]): per texel `2N - 1` multiply-adds per channel (the
+//!   (the private `sh::latlong` module): per texel `2N - 1` multiply-adds per channel (the
 //!   column sums of the azimuthal integrals), then `O(N^2)` per row.
 //! - **l >= 3**, other layouts: the basis by recurrence
 //!   ([`super::basis`]) at each texel's direction, `O(N^2)` per texel.
@@ -46,6 +46,11 @@ fn check_size(img: &ImageView, layout: &EnvLayout) -> Result<(), BandsError> {
 
 /// Projects `img` onto `bands` bands: raw `L_lm` in storage order.
 /// `bands <= 3` is the nine-coefficient projection truncated, bit for bit.
+///
+/// # Errors
+/// [`BandsError::OutOfRange`] for a band count outside 1 ..=
+/// [`super::MAX_BANDS`]; [`BandsError::SizeMismatch`] when `img` is not
+/// the size of `layout`.
 pub fn project(img: &ImageView, layout: &EnvLayout, bands: usize) -> Result<ShN, BandsError> {
     check_bands(bands)?;
     check_size(img, layout)?;
@@ -66,6 +71,9 @@ pub fn project(img: &ImageView, layout: &EnvLayout, bands: usize) -> Result<ShN,
 
 /// Every band, l <= 2 included, through the general machinery (no
 /// nine-coefficient fast path): for tests and benchmarks.
+///
+/// # Errors
+/// As [`project`].
 pub fn project_generic(
     img: &ImageView,
     layout: &EnvLayout,

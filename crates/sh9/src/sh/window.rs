@@ -23,7 +23,9 @@ pub fn apply(c: &ShN, window: Window, cutoff: f64) -> ShN {
 /// A minimum of E per channel found by sampling: value and normal.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SampledMin {
+    /// The smallest sampled value (same unit as the function sampled).
     pub value: f64,
+    /// The unit normal where it was found.
     pub dir: [f64; 3],
 }
 
