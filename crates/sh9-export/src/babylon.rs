@@ -46,6 +46,8 @@ pub fn polynomial(c: &sh9::ShCoeffs) -> [[f64; 3]; 9] {
     })
 }
 
+/// The `sh9.babylon/1` JSON document of `src` (see the module
+/// documentation), ending with a newline.
 pub fn export(src: &Source) -> String {
     let c = to_frame(&src.coeffs, &BABYLON);
     let harm = with_cs_phase(&c);

@@ -30,6 +30,8 @@ pub fn values(src: &Source) -> [[f64; 3]; 9] {
     poly_coeffs(&to_frame(&src.coeffs, &FILAMENT), 1.0 / PI)
 }
 
+/// The commented `cmgen --sh-shader` text of `src`: a header stating frame,
+/// sign and scale, then nine `(r, g, b);` lines in sh9's order.
 pub fn export(src: &Source) -> String {
     let mut s = String::new();
     s.push_str(&format!(

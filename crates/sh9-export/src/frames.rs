@@ -33,30 +33,36 @@ use sh9::{Frame, ShCoeffs};
 /// A named frame.
 #[derive(Clone, Copy, Debug)]
 pub struct EngineFrame {
+    /// Short name written in the `frame` field of every export.
     pub name: &'static str,
+    /// One line saying how the engine's axes relate to the probe frame.
     pub description: &'static str,
     /// `d_engine = r d_probe`.
     pub r: Mat3,
 }
 
+/// three.js (and glTF viewers built on it): `X = z_p, Y = y_p, Z = x_p`.
 pub const THREEJS: EngineFrame = EngineFrame {
     name: "threejs",
     description: "three.js world frame of the same image as an equirectangular environment (equirectUv): X = z_probe, Y = y_probe, Z = x_probe",
     r: [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]],
 };
 
+/// Babylon.js, an `.hdr` as `HDRCubeTexture`: the probe frame itself.
 pub const BABYLON: EngineFrame = EngineFrame {
     name: "babylon",
     description: "Babylon.js left-handed world frame of the same .hdr as an HDRCubeTexture (PanoramaToCubeMapTools + CubeMapToSphericalPolynomialTools): X = x_probe, Y = y_probe, Z = z_probe",
     r: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
 };
 
+/// Filament with cmgen's default mirrored cubemap: `X = -x_p`.
 pub const FILAMENT: EngineFrame = EngineFrame {
     name: "filament",
     description: "Filament frame of cmgen's default (mirrored) cubemap of the same equirectangular image: X = -x_probe, Y = y_probe, Z = z_probe (for cmgen --no-mirror negate L11, L2-2, L21)",
     r: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
 };
 
+/// Unity, Skybox/Panoramic at rotation 0: `X = z_p, Y = y_p, Z = -x_p`.
 pub const UNITY: EngineFrame = EngineFrame {
     name: "unity",
     description: "Unity left-handed world frame of the same image in a Skybox/Panoramic (latitude-longitude) material, rotation 0: X = z_probe, Y = y_probe, Z = -x_probe",

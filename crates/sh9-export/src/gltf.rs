@@ -28,6 +28,8 @@ pub fn coefficients(src: &Source) -> [[f64; 3]; 9] {
         .c
 }
 
+/// A glTF JSON fragment with one `EXT_lights_image_based` light holding
+/// [`coefficients`], its frame, sign and scale in `extras.sh9`.
 pub fn export(src: &Source) -> String {
     let f = generic(src.frame);
     let doc = json!({

@@ -11,6 +11,8 @@
 //! without the Condon-Shortley phase `(-1)^m`; [`convention`]) and the
 //! **scale** (raw `L_lm`, irradiance `E`, or `E / pi`).
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
+#![warn(clippy::missing_errors_doc, clippy::missing_panics_doc)]
 
 pub mod babylon;
 pub mod convention;
@@ -28,18 +30,35 @@ use sh9::{Frame, ShCoeffs};
 /// The export formats (sh9's own `table` and `json` live in the CLI).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Format {
+    /// GLSL functions `irradiance(n)` and `irradiance_matrix(n)` returning
+    /// E, in the caller's frame ([`shader::glsl`]).
     Glsl,
+    /// The same functions in HLSL ([`shader::hlsl`]).
     Hlsl,
+    /// The same functions in WGSL ([`shader::wgsl`]).
     Wgsl,
+    /// `sh9.threejs/1` JSON: 27 raw `L_lm` for `SphericalHarmonics3`, three.js
+    /// frame ([`threejs`]).
     ThreeJs,
+    /// `sh9.babylon/1` JSON: Babylon's harmonics (Condon-Shortley phase,
+    /// raw `L_lm`) and polynomial (E/pi), Babylon frame ([`babylon`]).
     Babylon,
+    /// The nine `(r, g, b);` lines `cmgen --sh-shader` prints (E/pi
+    /// pre-scaled), Filament frame ([`filament`]).
     Filament,
+    /// `sh9.unity/1` JSON: `SphericalHarmonicsL2` values (E/pi
+    /// pre-multiplied) and the `unity_SH*` constants, Unity frame ([`unity`]).
     Unity,
+    /// A glTF `EXT_lights_image_based` light (`pi L_lm` with the
+    /// Condon-Shortley phase), in the caller's frame ([`gltf`]).
     Gltf,
+    /// `sh9.matrix/1` JSON: the three 4x4 matrices of RH2001 eq. 12
+    /// (irradiance E), in the caller's frame ([`matrix`]).
     Matrix,
 }
 
 impl Format {
+    /// Every format, in the order help and the viewer list them.
     pub const ALL: [Format; 9] = [
         Format::Glsl,
         Format::Hlsl,
@@ -52,6 +71,8 @@ impl Format {
         Format::Matrix,
     ];
 
+    /// The format's name as the front ends take it (`--format`, Python's
+    /// `export(format=)`).
     pub fn name(self) -> &'static str {
         match self {
             Format::Glsl => "glsl",
@@ -66,6 +87,9 @@ impl Format {
         }
     }
 
+    /// The format a name stands for, any case, with the aliases "three",
+    /// "three.js", "babylonjs", "babylon.js", "ext_lights_image_based".
+    /// `None` for any other name.
     pub fn from_name(s: &str) -> Option<Self> {
         let s = s.to_ascii_lowercase();
         let s = match s.as_str() {

@@ -6,6 +6,8 @@ use crate::frames::{generic, to_frame};
 use crate::Source;
 use serde_json::json;
 
+/// The `sh9.matrix/1` JSON document: the R, G and B matrices of E in
+/// `src.frame`, row-major, with the formula, frame and scale stated.
 pub fn export(src: &Source) -> String {
     let f = generic(src.frame);
     let ms = sh9::matrices(&to_frame(&src.coeffs, &f));

@@ -86,6 +86,10 @@ fn frame_matrices(src: &Source) -> [Mat4; 3] {
 
 const RGB: [&str; 3] = ["R", "G", "B"];
 
+/// GLSL (no `#version` line; `scripts/test.d/15-shaders.sh` compiles it as
+/// 4.50 and ES 3.00/3.10): `vec3 irradiance(vec3 n)` and
+/// `vec3 irradiance_matrix(vec3 n)`, both returning E for a unit normal in
+/// `src.frame`, after a comment header stating frame, sign and scale.
 pub fn glsl(src: &Source) -> String {
     let lang = Lang {
         vec3: "vec3",
@@ -109,6 +113,8 @@ pub fn glsl(src: &Source) -> String {
     s
 }
 
+/// HLSL: `float3 irradiance(float3 n)` and `irradiance_matrix`, as
+/// [`glsl`].
 pub fn hlsl(src: &Source) -> String {
     let lang = Lang {
         vec3: "float3",
@@ -130,6 +136,8 @@ pub fn hlsl(src: &Source) -> String {
     s
 }
 
+/// WGSL: `fn irradiance(n: vec3<f32>) -> vec3<f32>` and
+/// `irradiance_matrix`, as [`glsl`].
 pub fn wgsl(src: &Source) -> String {
     let lang = Lang {
         vec3: "vec3<f32>",

@@ -14,6 +14,8 @@ use crate::frames::{to_frame, THREEJS};
 use crate::Source;
 use serde_json::json;
 
+/// The `sh9.threejs/1` JSON document: 27 raw `L_lm` in three.js's frame,
+/// coefficient-major as `SphericalHarmonics3.fromArray` reads them.
 pub fn export(src: &Source) -> String {
     let c = to_frame(&src.coeffs, &THREEJS);
     let doc = json!({

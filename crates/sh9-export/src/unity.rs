@@ -1,7 +1,7 @@
 //! Unity: `UnityEngine.Rendering.SphericalHarmonicsL2`, indexed
 //! `sh[rgb, coefficient]` with the coefficient order "the single 0th degree
 //! term, the three 1st degree terms, the five 2nd degree terms" (Unity
-//! scripting reference, SphericalHarmonicsL2.this[int,int]) = sh9's order.
+//! scripting reference, `SphericalHarmonicsL2.this[int,int]`) = sh9's order.
 //!
 //! What Unity stores: the coefficients pre-multiplied so that the shader
 //! evaluates `sh0 + sh1 y + sh2 z + sh3 x + sh4 xy + sh5 yz + sh6 (3z^2-1) +
@@ -28,6 +28,8 @@ pub fn values(src: &Source) -> [[f64; 9]; 3] {
     std::array::from_fn(|ch| std::array::from_fn(|i| f[i][ch]))
 }
 
+/// The `sh9.unity/1` JSON document: [`values`] indexed `[rgb][i]` and the
+/// packed `unity_SHAr .. unity_SHC` shader constants.
 pub fn export(src: &Source) -> String {
     let sh = values(src);
     let sha: Vec<[f64; 4]> = (0..3)
