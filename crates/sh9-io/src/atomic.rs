@@ -125,6 +125,12 @@ fn file_name(path: &Path, file: &str) -> Result<String, IoError> {
 /// target's directory, which is then flushed, fsynced and renamed over
 /// `path`. If `f` or any step fails (or panics) the temporary file is
 /// removed and `path` is untouched.
+///
+/// # Errors
+/// [`IoError::Write`] when `path` is a directory, a special file or has no
+/// file name, or when the process is being interrupted; [`IoError::WriteFailed`]
+/// when creating, writing, syncing or renaming the temporary file fails;
+/// any error `f` returns.
 pub fn write_atomic(
     path: &Path,
     f: impl FnOnce(&mut dyn Write) -> Result<(), IoError>,
@@ -166,6 +172,11 @@ pub fn write_atomic(
 
 /// Fails fast, before long work, if `path` cannot be written: its directory
 /// must exist and accept new files, and `path` must not be a directory.
+///
+/// # Errors
+/// [`IoError::Write`] when `path` is a directory or a special file, has no
+/// file name, or its directory is missing or not a directory;
+/// [`IoError::WriteFailed`] when a trial file cannot be created there.
 pub fn check_writable(path: &Path) -> Result<(), IoError> {
     let file = path.display().to_string();
     crate::special::check_output(path, &[])?;

@@ -14,61 +14,107 @@ use crate::Format;
 #[non_exhaustive]
 pub enum IoError {
     /// The file does not exist.
-    NotFound { file: String },
+    NotFound {
+        /// The file as the caller named it.
+        file: String,
+    },
     /// The file exists but could not be read (a directory, an unlistable
     /// folder...).
-    Unreadable { file: String, reason: String },
+    Unreadable {
+        /// The file as the caller named it.
+        file: String,
+        /// Why, in words (from the operating system or the check).
+        reason: String,
+    },
     /// Reading failed in the operating system (permission, I/O error); the
     /// `io::Error` is kept as [`std::error::Error::source`].
     Read {
+        /// The file as the caller named it.
         file: String,
+        /// The operating system's error.
         source: std::io::Error,
     },
     /// Not a regular file (a FIFO, a device, a socket): refused before any
     /// read, since reading one may block forever or never end.
-    NotRegular { file: String, kind: &'static str },
+    NotRegular {
+        /// The file as the caller named it.
+        file: String,
+        /// What it is instead ("FIFO (named pipe)", "socket", ...).
+        kind: &'static str,
+    },
     /// The file claims more pixels than the limit (checked before the
     /// decoder allocates anything), or is larger than any image within the
     /// limit can be. `width`/`height` are 0 when only the file size is known.
     TooLarge {
+        /// The file as the caller named it.
         file: String,
+        /// Width the header claims, in pixels (0 if unknown).
         width: u64,
+        /// Height the header claims, in pixels (0 if unknown).
         height: u64,
         /// Bytes of the file when the refusal is by file size, else 0.
         bytes: u64,
+        /// The pixel limit in force ([`crate::Limits`]).
         limit: u64,
     },
     /// The file (or byte buffer) is empty.
-    Empty { file: String },
+    Empty {
+        /// The file as the caller named it.
+        file: String,
+    },
     /// The content matches none of the formats sh9 reads.
-    UnknownFormat { file: String },
+    UnknownFormat {
+        /// The file as the caller named it.
+        file: String,
+    },
     /// The data ends before the header says it should.
     Truncated {
+        /// The file as the caller named it.
         file: String,
+        /// The format the content was recognised as.
         format: Format,
+        /// What was expected where the data ended.
         detail: String,
     },
     /// The data is malformed (bad header, corrupt run-length data, ...).
     Corrupt {
+        /// The file as the caller named it.
         file: String,
+        /// The format the content was recognised as.
         format: Format,
+        /// What is malformed, in words.
         detail: String,
     },
     /// Zero, absurd or inconsistent image dimensions.
-    Dimensions { file: String, detail: String },
+    Dimensions {
+        /// The file as the caller named it.
+        file: String,
+        /// The dimensions and what is wrong with them.
+        detail: String,
+    },
     /// A valid file using a feature sh9 does not support.
     Unsupported {
+        /// The file as the caller named it.
         file: String,
+        /// The format the content was recognised as.
         format: Format,
+        /// The feature that is not supported.
         detail: String,
     },
     /// The output cannot be written (bad extension, directory missing,
     /// invalid pixel buffer...).
-    Write { file: String, reason: String },
+    Write {
+        /// The output file as the caller named it.
+        file: String,
+        /// Why it cannot be written, in words.
+        reason: String,
+    },
     /// Writing failed in the operating system (permission, disk full); the
     /// `io::Error` is kept as [`std::error::Error::source`].
     WriteFailed {
+        /// The output file as the caller named it.
         file: String,
+        /// The operating system's error.
         source: std::io::Error,
     },
 }

@@ -11,6 +11,10 @@ pub const FACE_NAMES: [&str; 6] = ["px", "nx", "py", "ny", "pz", "nz"];
 
 /// The six face files in a directory, in [`FACE_NAMES`] order: any image
 /// extension, stems `px`/`posx` etc., case-insensitive.
+///
+/// # Errors
+/// [`IoError::Unreadable`], naming the directory, when it cannot be listed
+/// or lacks one of the six faces.
 pub fn find_cube_faces(dir: &Path) -> Result<Vec<PathBuf>, IoError> {
     let name = dir.display().to_string();
     let entries: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -45,6 +49,9 @@ pub fn find_cube_faces(dir: &Path) -> Result<Vec<PathBuf>, IoError> {
 /// Loads six square faces of one size (paths in [`FACE_NAMES`] order) and
 /// stacks them top to bottom; returns the image and the decoders' warnings.
 /// Default limits.
+///
+/// # Errors
+/// As [`load_cube_faces_with`].
 pub fn load_cube_faces(paths: &[PathBuf]) -> Result<(Image, Vec<String>), IoError> {
     load_cube_faces_with(paths, Limits::default())
 }
@@ -52,6 +59,11 @@ pub fn load_cube_faces(paths: &[PathBuf]) -> Result<(Image, Vec<String>), IoErro
 /// [`load_cube_faces`] within `limits` for the stacked image: each face may
 /// have a sixth of the pixels. Each face is appended as soon as it is
 /// decoded, so at most the stacked image and one face are held.
+///
+/// # Errors
+/// [`IoError::Dimensions`] for other than six paths, a face that is not
+/// square or faces of different sizes (naming the face); any error of
+/// [`crate::load_with`] for a face, with a sixth of the pixel limit.
 pub fn load_cube_faces_with(
     paths: &[PathBuf],
     limits: Limits,

@@ -4,13 +4,21 @@
 /// (R, G, B interleaved). `data.len() == width * height * 3`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Image {
+    /// Width in pixels.
     pub width: usize,
+    /// Height in pixels.
     pub height: usize,
+    /// `3 * width * height` samples, linear radiance in the file's unit
+    /// (any exposure already applied), R G B per pixel.
     pub data: Vec<f32>,
 }
 
 impl Image {
-    /// A black image. Panics only if `width * height * 3` overflows `usize`.
+    /// A black image.
+    ///
+    /// # Panics
+    /// When `width * height * 3` overflows `usize` (use
+    /// [`Image::from_data`] for sizes from untrusted input).
     pub fn new(width: usize, height: usize) -> Self {
         let len = width
             .checked_mul(height)
@@ -48,8 +56,10 @@ impl Image {
             == Some(self.data.len())
     }
 
-    /// The pixel at column `x`, row `y` (row 0 is the top). Panics when out of
-    /// bounds, like slice indexing.
+    /// The pixel at column `x`, row `y` (row 0 is the top).
+    ///
+    /// # Panics
+    /// When `(x, y)` is out of bounds, like slice indexing.
     #[inline]
     pub fn pixel(&self, x: usize, y: usize) -> [f32; 3] {
         assert!(x < self.width && y < self.height, "pixel out of bounds");
@@ -57,7 +67,10 @@ impl Image {
         [self.data[i], self.data[i + 1], self.data[i + 2]]
     }
 
-    /// Sets the pixel at column `x`, row `y`. Panics when out of bounds.
+    /// Sets the pixel at column `x`, row `y`.
+    ///
+    /// # Panics
+    /// When `(x, y)` is out of bounds.
     #[inline]
     pub fn set(&mut self, x: usize, y: usize, rgb: [f32; 3]) {
         assert!(x < self.width && y < self.height, "pixel out of bounds");

@@ -6,17 +6,19 @@
 //! being only a fallback hint. Every error is an [`IoError`] whose message is
 //! one line naming the file; no input makes the decoders panic.
 //!
-//! [`env`] is the one way in for every front end: an environment map from a
+//! [`env`](mod@env) is the one way in for every front end: an environment map from a
 //! file, six faces, bytes or the embedded default, with size limits, the
 //! pixel policy, the exposure and the layout (from the `sh9` math crate,
 //! which has no I/O) applied in one order, and typed errors ([`LoadError`])
 //! whose hints each front end words itself.
 //!
-//! Builds for `wasm32-unknown-unknown`: [`load_bytes`], [`env`] with
+//! Builds for `wasm32-unknown-unknown`: [`load_bytes`], [`env`](mod@env) with
 //! [`env::Source::Bytes`] and [`encode`] work there; the filesystem
 //! functions ([`load`], [`save`], [`write_atomic`]...) are only compiled for
 //! targets with a filesystem.
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
+#![warn(clippy::missing_errors_doc, clippy::missing_panics_doc)]
 
 mod color;
 mod embedded;

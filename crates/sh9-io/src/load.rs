@@ -9,6 +9,7 @@ use crate::{exr, hdr, ldr, pfm, Format, Image, IoError};
 /// A decoded image and what the decoder wants the user to know.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Loaded {
+    /// The pixels, linear RGB, top row first.
     pub image: Image,
     /// The format the content was decoded as.
     pub format: Format,
@@ -21,6 +22,13 @@ pub struct Loaded {
 /// in messages and, when the magic bytes say nothing, its extension is used
 /// as a hint. Works on every target, including wasm32. Uses the default
 /// [`Limits`]; see [`load_bytes_with`].
+///
+/// # Errors
+/// [`IoError::Empty`] for no bytes; [`IoError::UnknownFormat`] when the
+/// content is none of the formats read; [`IoError::TooLarge`] when the
+/// header claims more than the pixel limit; [`IoError::Truncated`],
+/// [`IoError::Corrupt`], [`IoError::Dimensions`] or
+/// [`IoError::Unsupported`] from the decoder.
 pub fn load_bytes(bytes: &[u8], name: &str) -> Result<Loaded, IoError> {
     load_bytes_with(bytes, name, Limits::default())
 }
@@ -28,6 +36,9 @@ pub fn load_bytes(bytes: &[u8], name: &str) -> Result<Loaded, IoError> {
 /// [`load_bytes`] with an explicit size limit: a header claiming more than
 /// `limits.max_pixels` is refused ([`IoError::TooLarge`]) before the decoder
 /// allocates anything.
+///
+/// # Errors
+/// As [`load_bytes`].
 pub fn load_bytes_with(bytes: &[u8], name: &str, limits: Limits) -> Result<Loaded, IoError> {
     if bytes.is_empty() {
         return Err(IoError::Empty {
@@ -81,6 +92,11 @@ fn looks_like_headerless_hdr(bytes: &[u8]) -> bool {
 
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 /// Reads and decodes an image file (see [`load_bytes`]), default limits.
+///
+/// # Errors
+/// [`IoError::NotFound`], [`IoError::Unreadable`] (a directory),
+/// [`IoError::NotRegular`], [`IoError::Read`] or [`IoError::TooLarge`] (by
+/// file size) before decoding; then the errors of [`load_bytes`].
 pub fn load(path: &Path) -> Result<Loaded, IoError> {
     load_with(path, Limits::default())
 }
@@ -90,6 +106,9 @@ pub fn load(path: &Path) -> Result<Loaded, IoError> {
 /// are read (a FIFO or a device is refused before it is opened, so nothing
 /// blocks), and one larger than [`Limits::max_file_bytes`] is refused before
 /// it is read.
+///
+/// # Errors
+/// As [`load`].
 pub fn load_with(path: &Path, limits: Limits) -> Result<Loaded, IoError> {
     let name = path.display().to_string();
     let bytes = crate::special::read_regular(path, &name, limits.max_file_bytes())?;

@@ -90,6 +90,11 @@ fn encode_into(
 
 /// Encodes `img` in memory (no filesystem; works on wasm32). `name` is used
 /// in messages.
+///
+/// # Errors
+/// [`IoError::Write`] when `img.data` does not hold `3 * width * height`
+/// samples or the image is empty, or when the encoder refuses the image;
+/// [`IoError::WriteFailed`] when writing the bytes fails.
 pub fn encode(
     img: &Image,
     format: Format,
@@ -106,6 +111,11 @@ pub fn encode(
 /// (float32 RGB, ZIP), `.hdr` (Radiance RGBE, RLE), `.pfm` (colour,
 /// little-endian), `.png` / `.jpg` / `.jpeg` (8-bit sRGB preview after
 /// exposure and tone mapping).
+///
+/// # Errors
+/// [`IoError::Write`] for a missing or unknown extension, an inconsistent
+/// or empty image, a target that is a directory or special file; any
+/// error of [`crate::write_atomic`] (the target is then untouched).
 pub fn save(path: &Path, img: &Image, opts: &SaveOptions) -> Result<(), IoError> {
     let file = path.display().to_string();
     let format = output_format(path)?;
@@ -114,6 +124,9 @@ pub fn save(path: &Path, img: &Image, opts: &SaveOptions) -> Result<(), IoError>
 }
 
 /// The output format for `path`'s extension, or an error naming the file.
+///
+/// # Errors
+/// [`IoError::Write`] when `path` has no extension or one sh9 cannot write.
 pub fn output_format(path: &Path) -> Result<Format, IoError> {
     let file = path.display().to_string();
     match path.extension() {
@@ -162,6 +175,10 @@ fn check_len(
 
 /// Encodes 8-bit RGBA (`rgba.len() == width * height * 4`, row 0 at the
 /// top, already display-encoded) as PNG in memory. `name` is used in messages.
+///
+/// # Errors
+/// [`IoError::Write`] when `rgba` does not hold `4 * width * height`
+/// values, the image is empty, or the encoder refuses it.
 pub fn encode_rgba8_png(
     width: usize,
     height: usize,
@@ -176,6 +193,10 @@ pub fn encode_rgba8_png(
 
 /// Encodes linear float RGBA (`rgba.len() == width * height * 4`, row 0 at
 /// the top) as float32 OpenEXR in memory. `name` is used in messages.
+///
+/// # Errors
+/// [`IoError::Write`] when `rgba` does not hold `4 * width * height`
+/// values, the image is empty, or the encoder refuses it.
 pub fn encode_rgba_f32_exr(
     width: usize,
     height: usize,
@@ -189,6 +210,11 @@ pub fn encode_rgba_f32_exr(
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 /// Saves 8-bit RGBA (`rgba.len() == width * height * 4`, row 0 at the top,
 /// already display-encoded) as a PNG, atomically.
+///
+/// # Errors
+/// [`IoError::Write`] when `rgba` does not hold `4 * width * height`
+/// values, the image is empty, or the encoder refuses it.
+/// Then any error of [`crate::write_atomic`].
 pub fn save_rgba8_png(
     path: &Path,
     width: usize,
@@ -203,6 +229,9 @@ pub fn save_rgba8_png(
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 /// Saves linear float RGBA (`rgba.len() == width * height * 4`, row 0 at the
 /// top) as a float32 OpenEXR, atomically.
+///
+/// # Errors
+/// As [`encode_rgba_f32_exr`], then any error of [`crate::write_atomic`].
 pub fn save_rgba_f32_exr(
     path: &Path,
     width: usize,

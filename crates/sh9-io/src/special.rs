@@ -39,6 +39,12 @@ pub fn special_kind(ft: &FileType) -> Option<&'static str> {
 /// opened (opening a FIFO blocks until a writer comes); a larger file is
 /// refused from its size, and the read itself stops at `max_bytes + 1` in
 /// case the file grows meanwhile.
+///
+/// # Errors
+/// [`IoError::NotFound`]; [`IoError::Unreadable`] for a directory;
+/// [`IoError::NotRegular`] for a FIFO, device or socket;
+/// [`IoError::TooLarge`] (with `bytes` set) above `max_bytes`;
+/// [`IoError::Read`] when opening or reading fails.
 pub fn read_regular(path: &Path, name: &str, max_bytes: u64) -> Result<Vec<u8>, IoError> {
     let meta = fs::metadata(path).map_err(|e| IoError::from_read(name, &e))?;
     if meta.is_dir() {
@@ -92,6 +98,10 @@ pub fn file_identity(path: &Path) -> Option<std::path::PathBuf> {
 /// (same device and inode, through links: `-o in.hdr`, `-o ./link-to-in`),
 /// or an existing file that is not a regular file (a FIFO, a device).
 /// Call it before any work, so nothing is computed for nothing.
+///
+/// # Errors
+/// [`IoError::Write`], naming `output`, when it is a directory, a special
+/// file or one of the inputs.
 pub fn check_output(output: &Path, inputs: &[&Path]) -> Result<(), IoError> {
     let file = output.display().to_string();
     if let Ok(m) = fs::metadata(output) {

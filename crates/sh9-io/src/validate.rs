@@ -67,9 +67,13 @@ pub(crate) fn check_dimensions(
 /// both non-finite and negative (e.g. `-inf`) counts as non-finite only.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct PixelReport {
+    /// Pixels with a NaN or infinite channel.
     pub nonfinite: usize,
+    /// `(x, y)` of the first of them.
     pub first_nonfinite: Option<(usize, usize)>,
+    /// Pixels with a negative (finite) channel.
     pub negative: usize,
+    /// `(x, y)` of the first of them.
     pub first_negative: Option<(usize, usize)>,
 }
 

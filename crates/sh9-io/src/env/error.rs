@@ -36,30 +36,52 @@ pub enum LoadError {
     /// and source).
     Io(IoError),
     /// The exposure factor is not a positive finite number.
-    BadExposure { exposure: f64 },
+    BadExposure {
+        /// The factor given.
+        exposure: f64,
+    },
     /// NaN or infinite pixels with the refuse policy.
     NonFinitePixels {
+        /// The file (or label) as the caller named it.
         file: String,
+        /// Pixels with a NaN or infinite channel.
         count: usize,
+        /// `(x, y)` of the first, row 0 at the top.
         first: (usize, usize),
     },
     /// The exposure factor overflows pixels to infinity.
     ExposureOverflow {
+        /// The file (or label) as the caller named it.
         file: String,
+        /// The factor given.
         exposure: f64,
+        /// Pixels that became infinite (at least 1).
         count: usize,
     },
     /// The image size fits no layout (detection failed).
     UnknownLayout {
+        /// The file (or label) as the caller named it.
         file: String,
+        /// Image width in pixels.
         width: usize,
+        /// Image height in pixels.
         height: usize,
     },
     /// The image size does not fit the layout asked for (the core's error
     /// is the source).
-    LayoutMismatch { file: String, source: sh9::Error },
+    LayoutMismatch {
+        /// The file (or label) as the caller named it.
+        file: String,
+        /// The core's error ([`sh9::Error::LayoutSize`] and the like).
+        source: sh9::Error,
+    },
     /// Six faces are always the `faces` layout; another was asked for.
-    FacesLayout { file: String, asked: LayoutKind },
+    FacesLayout {
+        /// The file (or label) as the caller named it.
+        file: String,
+        /// The layout that was asked for.
+        asked: LayoutKind,
+    },
 }
 
 impl LoadError {

@@ -9,7 +9,7 @@
 //! 3. the exposure factor (refused if it overflows a pixel);
 //! 4. the layout: the one asked for, else the one the source forces (six
 //!    faces), else detected from the aspect ratio (a square image is a
-//!    Debevec angular probe), built once per size ([`cache`]).
+//!    Debevec angular probe), built once per size (the private `cache` module).
 //!
 //! Errors are [`LoadError`]s: one line naming the file, no front end's
 //! flag; [`LoadError::hint`] gives the typed hint each front end words.
@@ -43,7 +43,12 @@ pub enum Source<'a> {
     Faces(&'a [PathBuf]),
     /// An encoded image in memory; `name` is used in messages and its
     /// extension as a format hint.
-    Bytes { bytes: &'a [u8], name: &'a str },
+    Bytes {
+        /// The file's content.
+        bytes: &'a [u8],
+        /// A file name or label for messages; its extension is a hint.
+        name: &'a str,
+    },
     /// The map built into sh9 ([`crate::embedded_default`]), named
     /// `embedded:FILE`.
     Embedded,
@@ -80,19 +85,28 @@ pub struct Decoded {
     pub name: String,
     /// The format it was decoded from (`None` for six faces).
     pub format: Option<Format>,
+    /// The pixels as stored (linear RGB, top row first), before any policy.
     pub image: Image,
     /// The layout the source forces (`faces` for six faces).
     pub forced: Option<LayoutKind>,
+    /// The decoders' notes so far.
     pub warnings: Vec<Warning>,
 }
 
 /// A loaded, validated environment map with its layout.
 #[derive(Clone, Debug)]
 pub struct LoadedEnv {
+    /// What to call it in messages and outputs (file name, `faces:DIR`,
+    /// `embedded:FILE` or the bytes' label).
     pub name: String,
+    /// The format it was decoded from (`None` for six faces).
     pub format: Option<Format>,
+    /// Linear RGB radiance, top row first, after the pixel policy and the
+    /// exposure.
     pub image: Image,
+    /// The layout of `image`, with its exact texel solid angles.
     pub layout: EnvLayout,
+    /// Every note for the user, in the order they arose.
     pub warnings: Vec<Warning>,
 }
 
@@ -103,6 +117,11 @@ pub fn embedded_name() -> String {
 
 /// Decodes a source within `limits`, without the pixel policy (for callers
 /// that want the pixels as stored, e.g. Python's `sh9.load`).
+///
+/// # Errors
+/// [`LoadError::Io`] with any error of [`crate::load_with`],
+/// [`crate::load_bytes_with`], [`crate::find_cube_faces`] or
+/// [`crate::load_cube_faces_with`].
 pub fn decode(source: Source<'_>, limits: Limits) -> Result<Decoded, LoadError> {
     let (name, bytes) = match source {
         #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
@@ -153,6 +172,10 @@ fn decode_faces(name: String, faces: &[PathBuf], limits: Limits) -> Result<Decod
 }
 
 /// Loads a map: decode, pixel policy, exposure, layout (module docs).
+///
+/// # Errors
+/// [`LoadError::BadExposure`] before anything is read; then the errors of
+/// [`decode`] and of [`finish`].
 pub fn load_env(source: Source<'_>, opts: &LoadOptions) -> Result<LoadedEnv, LoadError> {
     check_exposure(opts.exposure)?;
     let decoded = decode(source, opts.limits)?;
@@ -160,6 +183,11 @@ pub fn load_env(source: Source<'_>, opts: &LoadOptions) -> Result<LoadedEnv, Loa
 }
 
 /// Steps 2-4 on an already decoded image.
+///
+/// # Errors
+/// [`LoadError::NonFinitePixels`] (refuse policy),
+/// [`LoadError::BadExposure`] or [`LoadError::ExposureOverflow`], and the
+/// errors of [`resolve_layout`].
 pub fn finish(decoded: Decoded, opts: &LoadOptions) -> Result<LoadedEnv, LoadError> {
     let Decoded {
         name,
@@ -183,6 +211,12 @@ pub fn finish(decoded: Decoded, opts: &LoadOptions) -> Result<LoadedEnv, LoadErr
 /// The layout of a `width x height` image named `name`: the one asked for,
 /// else the one the source forces, else detected from the aspect ratio
 /// (square = Debevec angular probe). Built once per size (the cache).
+///
+/// # Errors
+/// [`LoadError::FacesLayout`] when six faces are asked to be another
+/// layout; [`LoadError::UnknownLayout`] when none is given and the size
+/// fits none; [`LoadError::LayoutMismatch`] when the size does not fit the
+/// layout asked for.
 pub fn resolve_layout(
     name: &str,
     asked: Option<LayoutKind>,

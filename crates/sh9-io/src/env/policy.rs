@@ -27,8 +27,11 @@ pub enum Warning {
     Decoder(String),
     /// Negative pixels kept as they are.
     NegativePixels {
+        /// The file (or label) as the caller named it.
         file: String,
+        /// Pixels with a negative channel.
         count: usize,
+        /// `(x, y)` of the first, row 0 at the top.
         first: (usize, usize),
     },
     /// What sanitizing changed.
@@ -72,6 +75,10 @@ pub fn scan_pixels(data: &[f32], width: usize) -> PixelReport {
 /// Applies the policy to a report of an image's pixels: `Err` for NaN/Inf
 /// under [`PixelPolicy::Refuse`]; otherwise whether the image must be
 /// sanitized ([`sanitize_into`]) and, when not, the negative-pixel warning.
+///
+/// # Errors
+/// [`LoadError::NonFinitePixels`] when the report has NaN/Inf pixels and
+/// the policy is [`PixelPolicy::Refuse`].
 pub fn decide(
     name: &str,
     report: &PixelReport,
@@ -105,6 +112,9 @@ pub fn sanitize_into(name: &str, image: &mut Image, warnings: &mut Vec<Warning>)
 }
 
 /// The whole policy on an owned image.
+///
+/// # Errors
+/// As [`decide`].
 pub fn apply(
     name: &str,
     image: &mut Image,
@@ -120,6 +130,11 @@ pub fn apply(
 
 /// Multiplies by `exposure` (after the policy, as every front end did) and
 /// refuses a factor that overflows pixels to infinity.
+///
+/// # Errors
+/// [`LoadError::BadExposure`] unless `exposure` is positive and finite;
+/// [`LoadError::ExposureOverflow`] when it makes a pixel infinite (the
+/// image is then partly scaled: discard it).
 pub fn apply_exposure(name: &str, image: &mut Image, exposure: f64) -> Result<(), LoadError> {
     if exposure == 1.0 {
         return Ok(());
@@ -138,6 +153,9 @@ pub fn apply_exposure(name: &str, image: &mut Image, exposure: f64) -> Result<()
 }
 
 /// A valid exposure is a positive finite number.
+///
+/// # Errors
+/// [`LoadError::BadExposure`] for any other value.
 pub fn check_exposure(exposure: f64) -> Result<(), LoadError> {
     if exposure.is_finite() && exposure > 0.0 {
         Ok(())
