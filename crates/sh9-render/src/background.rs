@@ -23,12 +23,22 @@ use sh9::ImageView;
 pub struct EnvMap {
     /// Linear RGB, interleaved, row 0 at the top.
     pub data: Vec<f32>,
+    /// Width in pixels.
     pub width: usize,
+    /// Height in pixels.
     pub height: usize,
+    /// How pixels map to directions of the world (= probe) frame.
     pub layout: EnvLayout,
 }
 
 impl EnvMap {
+    /// Checks that `data` is `width x height` RGB and that `layout` has
+    /// that size.
+    ///
+    /// # Errors
+    /// [`RenderError::Core`] (with [`sh9::Error::BufferLength`] or
+    /// [`sh9::Error::SizeOverflow`]) for a buffer of the wrong length;
+    /// [`RenderError::Invalid`] when the layout is another size.
     pub fn new(
         data: Vec<f32>,
         width: usize,

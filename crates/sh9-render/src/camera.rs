@@ -17,7 +17,9 @@ use crate::mesh::Bounds;
 /// User-facing camera parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OrbitCamera {
+    /// Orbit angle around +y in degrees; positive moves the camera towards +x.
     pub yaw_deg: f64,
+    /// Elevation in degrees, -90 ..= 90; positive looks down on the target.
     pub pitch_deg: f64,
     /// Distance from the target; `None` frames the scene bounds.
     pub distance: Option<f64>,
@@ -42,16 +44,23 @@ impl Default for OrbitCamera {
 /// A resolved pinhole camera.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
+    /// Camera position in world units (the scene's).
     pub eye: Vec3,
+    /// The point looked at.
     pub target: Vec3,
-    /// Unit vectors: right, up, forward (towards the target).
+    /// Unit vector to the right on screen (always horizontal).
     pub right: Vec3,
+    /// Unit vector up on screen.
     pub up: Vec3,
+    /// Unit vector from the eye towards the target.
     pub forward: Vec3,
+    /// Vertical field of view in degrees.
     pub fov_y_deg: f64,
     /// width / height.
     pub aspect: f64,
+    /// Near clipping distance, world units.
     pub near: f64,
+    /// Far clipping distance, world units.
     pub far: f64,
 }
 
@@ -159,6 +168,7 @@ impl Camera {
         ]
     }
 
+    /// Clip-from-world: [`Camera::projection`] times [`Camera::view`].
     pub fn view_proj(&self) -> Mat4 {
         math::mul4(&self.projection(), &self.view())
     }

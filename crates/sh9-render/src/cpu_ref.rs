@@ -15,7 +15,9 @@ use std::f64::consts::PI;
 /// What the reference needs to know.
 #[derive(Clone, Debug)]
 pub struct SphereRef<'a> {
+    /// Centre in world units.
     pub center: [f64; 3],
+    /// Radius in world units.
     pub radius: f64,
     /// Linear albedo.
     pub albedo: [f32; 3],
@@ -23,21 +25,32 @@ pub struct SphereRef<'a> {
     pub coeffs: &'a ShCoeffs,
     /// The environment rotation, for the background lookup.
     pub rotation: math::Mat3,
+    /// What the rays that miss the sphere see.
     pub background: &'a Background,
+    /// Linear multiplier before tone mapping.
     pub exposure: f32,
+    /// Tone-mapping operator before sRGB encoding.
     pub tonemap: ToneMap,
 }
 
 /// An 8-bit sRGB RGBA image with the per-pixel hit mask.
 #[derive(Clone, Debug)]
 pub struct RefImage {
+    /// Width in pixels.
     pub width: u32,
+    /// Height in pixels.
     pub height: u32,
+    /// sRGB RGBA, 4 bytes per pixel, row 0 at the top.
     pub rgba8: Vec<u8>,
+    /// Per pixel, whether its centre ray hits the sphere.
     pub hit: Vec<bool>,
 }
 
 impl RefImage {
+    /// The RGBA bytes of pixel `(x, y)`.
+    ///
+    /// # Panics
+    /// When `(x, y)` is outside the image.
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
         let i = 4 * (y as usize * self.width as usize + x as usize);
         [

@@ -40,12 +40,15 @@ impl AdapterChoice {
 /// A printable description of one adapter.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct AdapterSummary {
+    /// Position in the enumeration order (what an index choice refers to).
     pub index: usize,
+    /// The adapter's name as the driver reports it.
     pub name: String,
     /// `Vulkan`, `Gl`, `Metal`, `Dx12`.
     pub backend: String,
     /// `DiscreteGpu`, `IntegratedGpu`, `VirtualGpu`, `Cpu`, `Other`.
     pub device_type: String,
+    /// Driver name and version, empty when the driver gives none.
     pub driver: String,
 }
 
@@ -66,6 +69,7 @@ impl std::fmt::Display for AdapterSummary {
 /// Options for opening a GPU.
 #[derive(Clone, Debug, Default)]
 pub struct GpuOptions {
+    /// Which adapter to open.
     pub adapter: AdapterChoice,
     /// Backends to consider; `None` = `WGPU_BACKEND` or all. `Some(empty)`
     /// finds no adapter (used to test that path).
@@ -137,9 +141,13 @@ fn rank(a: &wgpu::Adapter) -> (u8, u8) {
 
 /// An open device: adapter, device, queue, and the errors wgpu reported.
 pub struct Gpu {
+    /// The adapter the device was opened on.
     pub adapter: wgpu::Adapter,
+    /// The device; its uncaptured errors are collected, not panicked on.
     pub device: wgpu::Device,
+    /// The device's queue.
     pub queue: wgpu::Queue,
+    /// The adapter's description, for outputs.
     pub info: AdapterSummary,
     errors: Arc<Mutex<Vec<String>>>,
 }
@@ -155,6 +163,12 @@ impl std::fmt::Debug for Gpu {
 impl Gpu {
     /// Opens the adapter `opts` asks for. With [`AdapterChoice::Auto`] the
     /// candidates are tried best first until one gives a device.
+    ///
+    /// # Errors
+    /// [`RenderError::NoAdapter`] when wgpu lists none;
+    /// [`RenderError::AdapterNotFound`] when the index or name asked for
+    /// matches none; [`RenderError::Device`] when no candidate gives a
+    /// device (the last reason is kept).
     pub fn new(opts: &GpuOptions) -> Result<Gpu, RenderError> {
         let adapters = enumerate(opts.backends);
         if adapters.is_empty() {

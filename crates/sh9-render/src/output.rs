@@ -7,6 +7,9 @@ use std::path::Path;
 
 /// The kind of rendering a file name asks for: `.png` -> 8-bit sRGB,
 /// `.exr` -> linear float.
+///
+/// # Errors
+/// [`RenderError::Invalid`] for any other extension.
 pub fn output_kind_for(path: &Path) -> Result<OutputKind, RenderError> {
     match path
         .extension()
@@ -23,6 +26,13 @@ pub fn output_kind_for(path: &Path) -> Result<OutputKind, RenderError> {
     }
 }
 
+/// Writes `img` to `path`, atomically: PNG for 8-bit images, OpenEXR for
+/// float ones.
+///
+/// # Errors
+/// [`RenderError::Invalid`] for an extension other than `.png`/`.exr` or
+/// one that does not match how the image was rendered;
+/// [`RenderError::Output`] when writing fails (the target is untouched).
 pub fn save(img: &RenderedImage, path: &Path) -> Result<(), RenderError> {
     let want = output_kind_for(path)?;
     let (w, h) = (img.width as usize, img.height as usize);

@@ -22,14 +22,27 @@ pub enum Shading {
     AlbedoOnly,
 }
 
+/// The pipelines of `sh9.wgsl` on one device: the shader module, its bind
+/// group layouts, the `cs_irradiance` compute pipeline, and the surface and
+/// background render pipelines, built on first use per target format and
+/// sample count and cached.
 pub struct Pipelines {
+    /// `sh9.wgsl`, compiled once.
     pub module: wgpu::ShaderModule,
+    /// Group 0 of the surface pass: uniforms (with the eq. 12 matrices),
+    /// the base-colour texture (an sRGB format) and its sampler.
     pub surface_bgl: wgpu::BindGroupLayout,
+    /// Group 0 of the background pass: uniforms and the per-pixel
+    /// environment radiance (binding 3, rgba32float, no sampler).
     pub background_bgl: wgpu::BindGroupLayout,
+    /// Group 0 of `cs_irradiance`: the uniforms.
     pub compute_bgl0: wgpu::BindGroupLayout,
+    /// Group 1 of `cs_irradiance`: the normals in and the irradiance out.
     pub compute_bgl1: wgpu::BindGroupLayout,
     surface_layout: wgpu::PipelineLayout,
     background_layout: wgpu::PipelineLayout,
+    /// `cs_irradiance`: E(n) for a buffer of normals (the tests' check of
+    /// the quadratic form).
     pub compute: wgpu::ComputePipeline,
     surfaces: Mutex<HashMap<(wgpu::TextureFormat, u32, Shading), wgpu::RenderPipeline>>,
     backgrounds: Mutex<HashMap<(wgpu::TextureFormat, u32), wgpu::RenderPipeline>>,
@@ -79,6 +92,10 @@ pub(crate) fn checked<T>(
 }
 
 impl Pipelines {
+    /// Compiles `sh9.wgsl` and builds the layouts and the compute pipeline.
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu reports a validation error.
     pub fn new(device: &wgpu::Device) -> Result<Pipelines, RenderError> {
         checked(device, "building the sh9.wgsl pipelines", || {
             Self::build(device)
@@ -177,6 +194,10 @@ impl Pipelines {
     }
 
     /// The surface pipeline for a target format and sample count.
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu refuses the pipeline, or the cache's
+    /// lock was poisoned by a panic in another thread.
     pub fn surface(
         &self,
         device: &wgpu::Device,
@@ -244,6 +265,9 @@ impl Pipelines {
     }
 
     /// The background pipeline for a target format and sample count.
+    ///
+    /// # Errors
+    /// As [`Pipelines::surface`].
     pub fn background(
         &self,
         device: &wgpu::Device,

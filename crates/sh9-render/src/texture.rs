@@ -5,9 +5,13 @@
 use crate::mesh::{TextureImage, Wrap};
 use crate::tonemap;
 
+/// A base-colour texture on the GPU with its view and sampler.
 pub struct GpuTexture {
+    /// `Rgba8UnormSrgb` with its full mip chain.
     pub texture: wgpu::Texture,
+    /// The view bound to the surface pass.
     pub view: wgpu::TextureView,
+    /// Trilinear, with the material's wrap modes.
     pub sampler: wgpu::Sampler,
 }
 

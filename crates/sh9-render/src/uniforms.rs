@@ -17,16 +17,27 @@ pub const TONEMAP_NONE: u32 = 3;
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct Uniforms {
+    /// Clip-from-world, columns.
     pub view_proj: [[f32; 4]; 4],
+    /// World-from-object, columns.
     pub model: [[f32; 4]; 4],
+    /// Inverse transpose of the model's 3x3 part (in a 4x4), columns.
     pub normal_matrix: [[f32; 4]; 4],
+    /// Red irradiance matrix of RH2001 eq. 12 (symmetric).
     pub irr_r: [[f32; 4]; 4],
+    /// Green irradiance matrix.
     pub irr_g: [[f32; 4]; 4],
+    /// Blue irradiance matrix.
     pub irr_b: [[f32; 4]; 4],
+    /// Linear base colour (albedo) and alpha, multiplied with the texture.
     pub base_color: [f32; 4],
+    /// Linear multiplier before tone mapping.
     pub exposure: f32,
+    /// The shader's `TONEMAP_*` operator number.
     pub tonemap: u32,
+    /// [`FLAG_MIRRORED`] | [`FLAG_SRGB_IN_SHADER`].
     pub flags: u32,
+    /// Padding to the WGSL struct's 16-byte alignment.
     pub _pad: u32,
 }
 

@@ -30,7 +30,9 @@ pub struct Sun {
 /// `sh9 render --rotate-env` turn it), plus an optional sun.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EnvFrame {
+    /// Rotation about +y in radians (positive turns +z towards +x).
     pub yaw: f64,
+    /// A sun disc added to the rotated map, or none.
     pub sun: Option<Sun>,
 }
 
@@ -92,6 +94,11 @@ pub struct DynamicLighting {
 
 impl DynamicLighting {
     /// Uploads `img` (a latlong, `w x h`, f32 RGB) as the source.
+    ///
+    /// # Errors
+    /// [`RenderError::Invalid`] when `img` is not a latlong size;
+    /// [`RenderError::Gpu`] when wgpu refuses a texture, buffer or pipeline
+    /// (too large for the adapter, out of memory).
     pub fn new(
         gpu: &Gpu,
         projector: &GpuProjector,
@@ -246,6 +253,9 @@ impl DynamicLighting {
 
     /// Runs frame `f` alone and reads its coefficients back (for tests and
     /// tools; rendering reads the buffer on the GPU instead).
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu reports an error or the readback fails.
     pub fn project_frame(
         &self,
         gpu: &Gpu,

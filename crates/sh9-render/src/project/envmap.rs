@@ -19,6 +19,7 @@ pub enum EnvFormat {
 }
 
 impl EnvFormat {
+    /// The wgpu texture format (`rgba16float` or `rgba32float`).
     pub fn wgpu(self) -> wgpu::TextureFormat {
         match self {
             EnvFormat::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
@@ -59,9 +60,17 @@ impl EnvFormat {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum EnvShape {
     /// `width x height` (2:1), the core's latlong convention.
-    LatLong { width: u32, height: u32 },
+    LatLong {
+        /// Width in texels.
+        width: u32,
+        /// Height in texels.
+        height: u32,
+    },
     /// Six faces of `face x face`.
-    Cube { face: u32 },
+    Cube {
+        /// Face edge in texels.
+        face: u32,
+    },
 }
 
 impl EnvShape {
@@ -89,14 +98,22 @@ impl EnvShape {
 /// An environment map on the GPU, ready for the projector.
 #[derive(Debug)]
 pub struct GpuEnvMap {
+    /// A 2D texture (latlong) or a 6-layer 2D array (cube, faces in the
+    /// order `px nx py ny pz nz`).
     pub texture: wgpu::Texture,
+    /// Its shape.
     pub shape: EnvShape,
+    /// Its texel format.
     pub format: EnvFormat,
 }
 
 impl GpuEnvMap {
     /// An empty texture of `shape`, also writable from a compute shader
     /// (storage) or a render pass, for environments made on the GPU.
+    ///
+    /// # Errors
+    /// [`RenderError::Invalid`] when the shape is empty or larger than the
+    /// adapter's largest 2D texture.
     pub fn new(gpu: &Gpu, shape: EnvShape, format: EnvFormat) -> Result<GpuEnvMap, RenderError> {
         let e = shape.extent();
         let max = gpu.device.limits().max_texture_dimension_2d;
@@ -129,6 +146,11 @@ impl GpuEnvMap {
     /// Uploads `img`, laid out as `layout`: a latlong as it is, a cube map
     /// (faces, vertical or horizontal cross) face by face. Other layouts
     /// (angular, mirror ball) are refused with [`RenderError::Invalid`].
+    ///
+    /// # Errors
+    /// [`RenderError::Invalid`] when `img` is not the size of `layout`, the
+    /// layout is neither latlong nor cube, or the texture does not fit the
+    /// adapter (see [`GpuEnvMap::new`]).
     pub fn upload(
         gpu: &Gpu,
         img: &ImageView,

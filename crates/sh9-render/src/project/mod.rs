@@ -112,6 +112,11 @@ fn texture(binding: u32, dim: wgpu::TextureViewDimension) -> wgpu::BindGroupLayo
 }
 
 impl GpuProjector {
+    /// Compiles `project.wgsl` and builds its four compute pipelines
+    /// (latlong, cube, reduce, finish).
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error.
     pub fn new(gpu: &Gpu) -> Result<GpuProjector, RenderError> {
         let device = &gpu.device;
         checked(device, "building the projection pipelines", || {
@@ -182,6 +187,10 @@ impl GpuProjector {
 impl GpuProjector {
     /// Uploads `img` (latlong or cube layout) as `format`, projects it and
     /// reads the result back: the GPU twin of `sh9::project`.
+    ///
+    /// # Errors
+    /// The errors of [`GpuEnvMap::upload`] and [`ProjectionPlan::new`];
+    /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error while running or reading back.
     pub fn project_image(
         &self,
         gpu: &Gpu,
@@ -197,6 +206,9 @@ impl GpuProjector {
 }
 
 /// [`GpuProjector::project_image`] with a projector built for this call.
+///
+/// # Errors
+/// As [`GpuProjector::new`] and [`GpuProjector::project_image`].
 pub fn project_image(
     gpu: &Gpu,
     img: &sh9::ImageView,

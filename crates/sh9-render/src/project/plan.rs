@@ -64,6 +64,12 @@ fn grid(n: u32) -> (u32, u32) {
 }
 
 impl ProjectionPlan {
+    /// The buffers, bind groups and dispatch sizes that project `env` with
+    /// `projector` (weights from the core's exact texel integrals).
+    ///
+    /// # Errors
+    /// [`RenderError::Invalid`] when `env` has more than `2^32 - 1` texels;
+    /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error.
     pub fn new(
         gpu: &Gpu,
         projector: &GpuProjector,
@@ -216,6 +222,9 @@ impl ProjectionPlan {
     }
 
     /// Submits the projection alone and waits for it.
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error or the wait fails.
     pub fn run(&self, gpu: &Gpu) -> Result<(), RenderError> {
         let mut enc = gpu
             .device
@@ -229,6 +238,9 @@ impl ProjectionPlan {
     }
 
     /// Copies the result to the CPU (waits for the GPU).
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error, or mapping the readback buffer fails.
     pub fn read(&self, gpu: &Gpu) -> Result<GpuProjection, RenderError> {
         let staging = gpu.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("sh9 coefficients readback"),

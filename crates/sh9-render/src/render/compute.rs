@@ -49,6 +49,9 @@ fn buffers(device: &wgpu::Device, normals: &[[f32; 3]]) -> Buffers {
 impl Renderer {
     /// Evaluates the shader's `irradiance()` (the WGSL quadratic form) at
     /// each normal on the GPU, through the `cs_irradiance` entry point.
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error, or the readback fails.
     pub fn irradiance_at(
         &self,
         matrices: &[sh9::Mat4; 3],

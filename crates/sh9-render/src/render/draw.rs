@@ -95,6 +95,11 @@ fn camera_key(c: &Camera) -> [u64; 12] {
 
 impl Renderer {
     /// Records and submits one frame into `target` (no readback, no wait).
+    ///
+    /// # Errors
+    /// [`RenderError::Invalid`] when `s` asks for another size or output
+    /// than `target` was made for, or for a negative or non-finite
+    /// exposure; [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error.
     pub fn draw(
         &self,
         target: &mut Target,
@@ -109,6 +114,9 @@ impl Renderer {
     /// and its RH2001 eq. 12 matrices are copied into every draw's uniforms
     /// (replacing `s.lighting.matrices`) before the render pass — no
     /// readback between the environment and the shading.
+    ///
+    /// # Errors
+    /// As [`Renderer::draw`].
     pub fn draw_dynamic(
         &self,
         target: &mut Target,

@@ -32,6 +32,7 @@ use crate::texture::{self, GpuTexture};
 
 /// Headless renderer on one GPU.
 pub struct Renderer {
+    /// The device it renders on.
     pub gpu: Gpu,
     pipes: Pipelines,
     white: GpuTexture,
@@ -41,6 +42,10 @@ pub struct Renderer {
 pub const MAX_SIZE: u32 = 16384;
 
 impl Renderer {
+    /// Builds the pipelines of `sh9.wgsl` on `gpu`.
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error.
     pub fn new(gpu: Gpu) -> Result<Renderer, RenderError> {
         let pipes = Pipelines::new(&gpu.device)?;
         let white = texture::white(&gpu.device, &gpu.queue);
@@ -49,12 +54,19 @@ impl Renderer {
     }
 
     /// Waits for the GPU and reports any error it raised.
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error since the last check, or the wait fails.
     pub fn finish(&self) -> Result<(), RenderError> {
         self.gpu.wait()?;
         self.gpu.take_errors()
     }
 
     /// Draws and reads back one image.
+    ///
+    /// # Errors
+    /// The errors of [`Renderer::target`], [`Renderer::draw`] and
+    /// [`Renderer::read`].
     pub fn render(
         &self,
         scene: &GpuScene,

@@ -17,10 +17,14 @@ pub enum ImageData {
     RgbaF32(Vec<f32>),
 }
 
+/// A rendered image on the CPU, row 0 at the top, straight alpha.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RenderedImage {
+    /// Width in pixels.
     pub width: u32,
+    /// Height in pixels.
     pub height: u32,
+    /// RGBA pixels, 8-bit sRGB or linear f32 as the output kind asked.
     pub data: ImageData,
     /// The camera that took it.
     pub camera: Camera,
@@ -28,6 +32,9 @@ pub struct RenderedImage {
 
 impl RenderedImage {
     /// 8-bit RGBA pixel `(x, y)`; `None` for float images.
+    ///
+    /// # Panics
+    /// When `(x, y)` lies outside the image.
     pub fn rgba8(&self, x: u32, y: u32) -> Option<[u8; 4]> {
         match &self.data {
             ImageData::Rgba8(d) => {
@@ -40,6 +47,9 @@ impl RenderedImage {
 
     /// Writes the image: `.png` needs [`OutputKind::Srgb8`], `.exr`
     /// [`OutputKind::LinearFloat`]. Atomic (through `sh9-io`).
+    ///
+    /// # Errors
+    /// As [`crate::output::save`].
     pub fn save(&self, path: &std::path::Path) -> Result<(), RenderError> {
         crate::output::save(self, path)
     }
@@ -47,6 +57,10 @@ impl RenderedImage {
 
 impl Renderer {
     /// Copies the last frame drawn into `target` back to the CPU.
+    ///
+    /// # Errors
+    /// [`RenderError::Invalid`] when nothing was drawn into `target`;
+    /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error, or mapping the readback buffer fails.
     pub fn read(&self, target: &Target) -> Result<RenderedImage, RenderError> {
         let camera = target.camera.ok_or_else(|| {
             RenderError::Invalid("nothing has been drawn into this target".into())

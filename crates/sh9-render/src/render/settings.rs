@@ -20,6 +20,7 @@ pub enum OutputKind {
 }
 
 impl OutputKind {
+    /// The texture format rendered into (`rgba8unorm-srgb` or `rgba16float`).
     pub fn format(self) -> wgpu::TextureFormat {
         match self {
             OutputKind::Srgb8 => wgpu::TextureFormat::Rgba8UnormSrgb,
@@ -32,6 +33,7 @@ impl OutputKind {
 /// background lookup must use so that it matches them.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lighting {
+    /// The R, G, B matrices `M` with `E(n) = (n, 1)^T M (n, 1)`, probe frame.
     pub matrices: [sh9::Mat4; 3],
     /// The rotation that was applied to the environment (identity if none).
     pub rotation: Mat3,
@@ -68,22 +70,33 @@ impl Lighting {
 /// Everything about one image except the scene.
 #[derive(Clone, Debug)]
 pub struct RenderSettings {
+    /// Image width in pixels, 1 ..= [`super::MAX_SIZE`] and the adapter's limit.
     pub width: u32,
+    /// Image height in pixels, same range.
     pub height: u32,
+    /// Where the camera is (framing the scene by default).
     pub camera: OrbitCamera,
+    /// The irradiance the surfaces are shaded with.
     pub lighting: Lighting,
+    /// What the pixels that miss the scene show.
     pub background: Background,
     /// Linear multiplier before tone mapping (see
     /// [`crate::tonemap::exposure_from_ev`] for stops).
     pub exposure: f32,
+    /// Tone-mapping operator for 8-bit output (ignored for linear float).
     pub tonemap: ToneMap,
+    /// 8-bit sRGB (PNG) or linear float (OpenEXR).
     pub output: OutputKind,
     /// Samples per pixel; 4 by default, lowered to 1 if the adapter cannot.
     pub msaa: u32,
+    /// Lit by the environment, or albedo only (benchmark baseline).
     pub shading: Shading,
 }
 
 impl RenderSettings {
+    /// `width x height`, lit by `lighting`, with the defaults: framing
+    /// orbit camera, transparent background, exposure 1, no tone map,
+    /// sRGB 8-bit output, 4x MSAA, irradiance shading.
     pub fn new(width: u32, height: u32, lighting: Lighting) -> RenderSettings {
         RenderSettings {
             width,

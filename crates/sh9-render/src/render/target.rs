@@ -10,9 +10,13 @@ use crate::uniforms::Uniforms;
 
 /// An offscreen render target with its readback buffer.
 pub struct Target {
+    /// Width in pixels.
     pub width: u32,
+    /// Height in pixels.
     pub height: u32,
+    /// What it renders into (8-bit sRGB or linear float).
     pub output: OutputKind,
+    /// Samples per pixel actually used (the adapter may lower the request).
     pub samples: u32,
     pub(super) msaa: Option<wgpu::TextureView>,
     pub(super) resolve: wgpu::Texture,
@@ -133,6 +137,10 @@ fn attachments(
 
 impl Renderer {
     /// A target of the size and kind the settings ask for.
+    ///
+    /// # Errors
+    /// [`RenderError::Invalid`] for a zero size or one above
+    /// [`super::MAX_SIZE`] or the adapter's largest texture.
     pub fn target(&self, settings: &RenderSettings) -> Result<Target, RenderError> {
         let (w, h) = (settings.width, settings.height);
         let max = self

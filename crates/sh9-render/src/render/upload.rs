@@ -24,7 +24,9 @@ pub(super) struct GpuDraw {
 pub struct GpuScene {
     pub(super) draws: Vec<GpuDraw>,
     _textures: Vec<GpuTexture>,
+    /// Axis-aligned bounds of every vertex, world units (for framing).
     pub bounds: Bounds,
+    /// Triangles drawn per frame.
     pub triangles: usize,
 }
 
@@ -65,6 +67,11 @@ impl Renderer {
     }
 
     /// Uploads geometry and textures.
+    ///
+    /// # Errors
+    /// The scene's own validation error (indices out of range, a missing
+    /// material or texture); [`RenderError::EmptyScene`] for a scene
+    /// without vertices.
     pub fn upload(&self, scene: &Scene) -> Result<GpuScene, RenderError> {
         scene.validate("scene")?;
         let bounds = scene
