@@ -187,6 +187,31 @@ mod tests {
         }
     }
 
+    /// The sign convention (no Condon-Shortley phase): every basis function
+    /// is its positive constant times the monomial of RH2001 eq. 3, so it is
+    /// positive along the axis or diagonal its monomial favours. Expected
+    /// values: the paper's six printed digits (half a unit of the last digit
+    /// is 5e-7; L20 at +z is twice its constant, so 1e-6 covers every case);
+    /// a Condon-Shortley basis would flip the sign of L1-1, L11, L2-1, L21.
+    #[test]
+    fn no_condon_shortley_phase() {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let cases = [
+            ([0.0, 1.0, 0.0], 1, 0.488603),       // L1-1 = k y
+            ([0.0, 0.0, 1.0], 2, 0.488603),       // L10 = k z
+            ([1.0, 0.0, 0.0], 3, 0.488603),       // L11 = k x
+            ([h, h, 0.0], 4, 1.092548 / 2.0),     // L2-2 = k xy
+            ([0.0, h, h], 5, 1.092548 / 2.0),     // L2-1 = k yz
+            ([0.0, 0.0, 1.0], 6, 0.315392 * 2.0), // L20 = k (3z^2 - 1)
+            ([h, 0.0, h], 7, 1.092548 / 2.0),     // L21 = k xz
+            ([1.0, 0.0, 0.0], 8, 0.546274),       // L22 = k (x^2 - y^2)
+        ];
+        for (d, i, want) in cases {
+            let got = eval(d)[i];
+            assert!((got - want).abs() <= 1e-6, "{}: {got} vs {want}", NAMES[i]);
+        }
+    }
+
     #[test]
     fn paper_six_digit_constants() {
         // RH2001 prints the constants to six decimals: agree to half a unit
