@@ -6,23 +6,27 @@
 //! (`[L00.r, L00.g, L00.b, L1-1.r, ...]`), raw L_lm in the probe frame.
 
 use crate::envmap::{DecodeOptions, EnvMap};
-use crate::{export, maps, preview, rotation, shaping};
+use crate::{export, maps, preview, rotation, shaping, ViewerError};
 use sh9::layout::Layout;
 use sh9::ShCoeffs;
 use wasm_bindgen::prelude::*;
 
-fn js_err(e: String) -> JsError {
-    JsError::new(&e)
+fn js_err(e: ViewerError) -> JsError {
+    JsError::new(&e.to_string())
 }
 
-/// 27 numbers -> coefficients; errors on a wrong length or a non-finite value.
-pub fn coeffs_from(v: &[f64]) -> Result<ShCoeffs, String> {
+/// 27 numbers -> coefficients.
+///
+/// # Errors
+/// [`ViewerError::CoefficientCount`] for another length,
+/// [`ViewerError::NonFiniteCoefficients`] for a NaN or infinite value.
+pub fn coeffs_from(v: &[f64]) -> Result<ShCoeffs, ViewerError> {
     let a: &[f64; 27] = v
         .try_into()
-        .map_err(|_| format!("expected 27 coefficients (9 x RGB), got {}", v.len()))?;
+        .map_err(|_| ViewerError::CoefficientCount(v.len()))?;
     let c = ShCoeffs::from_flat(a);
     if !c.is_finite() {
-        return Err("coefficients must be finite numbers".into());
+        return Err(ViewerError::NonFiniteCoefficients);
     }
     Ok(c)
 }

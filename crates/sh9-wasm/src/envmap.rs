@@ -7,6 +7,8 @@ use sh9::{ImageView, ShCoeffs};
 use sh9_io::env::{Hint, LoadOptions, PixelPolicy, Source};
 use sh9_io::Image;
 
+use crate::ViewerError;
+
 /// How to read a dropped file.
 #[derive(Clone, Debug, Default)]
 pub struct DecodeOptions {
@@ -35,10 +37,19 @@ impl EnvMap {
     /// Decodes `bytes` (Radiance HDR, OpenEXR, PFM, PNG or JPEG, found from
     /// the content) and picks the layout, through sh9-io's one loading API.
     /// Errors are one line naming `name`, with the viewer's hints.
-    pub fn decode(bytes: &[u8], name: &str, opts: &DecodeOptions) -> Result<EnvMap, String> {
+    ///
+    /// # Errors
+    /// [`ViewerError::UnknownLayout`] for a layout name the core does not
+    /// know; [`ViewerError::Load`] with any error of [`sh9_io::load_env`]
+    /// (unreadable or too large content, refused pixels, a size that fits
+    /// no layout) and the viewer's words for its hint.
+    pub fn decode(bytes: &[u8], name: &str, opts: &DecodeOptions) -> Result<EnvMap, ViewerError> {
         let layout = match &opts.layout {
             // The core's one list of names and aliases words the error.
-            Some(s) => Some(s.parse::<LayoutKind>().map_err(|e| e.to_string())?),
+            Some(s) => Some(
+                s.parse::<LayoutKind>()
+                    .map_err(ViewerError::UnknownLayout)?,
+            ),
             None => None,
         };
         let mut limits = sh9_io::Limits::default();
@@ -60,10 +71,7 @@ impl EnvMap {
                 sh9_io::LoadError::Io(io) if io.is_too_large() => hint(Hint::MaxPixels),
                 _ => e.hint().and_then(hint),
             };
-            match hint {
-                Some(h) => format!("{e}; {h}"),
-                None => e.to_string(),
-            }
+            ViewerError::Load { error: e, hint }
         })?;
         Ok(EnvMap {
             name: env.name,
@@ -81,6 +89,7 @@ impl EnvMap {
         Self::decode(bytes, name, &DecodeOptions::default()).expect("embedded map decodes")
     }
 
+    /// The pixels as the core's borrowed image.
     pub fn view(&self) -> ImageView<'_> {
         ImageView {
             width: self.image.width,
@@ -91,18 +100,27 @@ impl EnvMap {
 
     /// Raw L_lm (RH2001 eq. 10) in the probe frame, and the solid-angle sum
     /// of the texels (4 pi for a complete layout).
-    pub fn project(&self) -> Result<(ShCoeffs, f64), String> {
-        let p = project_detailed(&self.view(), &self.layout)
-            .map_err(|e| format!("{}: {e}", self.name))?;
+    ///
+    /// # Errors
+    /// [`ViewerError::Core`], naming the map, when the image and its layout
+    /// differ in size (only possible if the fields were changed by hand).
+    pub fn project(&self) -> Result<(ShCoeffs, f64), ViewerError> {
+        let p =
+            project_detailed(&self.view(), &self.layout).map_err(|source| ViewerError::Core {
+                map: Some(self.name.clone()),
+                source,
+            })?;
         Ok((p.coeffs, p.solid_angle_sum))
     }
 
     /// This map resampled (area-weighted box filter, [`Image::resample_box`])
     /// to another size of the same layout, e.g. a 2k latlong made from a 1k
     /// one for the benchmark.
-    pub fn resampled(&self, width: usize, height: usize) -> Result<EnvMap, String> {
-        let layout =
-            EnvLayout::new(self.layout.kind(), width, height).map_err(|e| e.to_string())?;
+    ///
+    /// # Errors
+    /// [`ViewerError::Core`] when `width x height` does not fit the layout.
+    pub fn resampled(&self, width: usize, height: usize) -> Result<EnvMap, ViewerError> {
+        let layout = EnvLayout::new(self.layout.kind(), width, height)?;
         Ok(EnvMap {
             name: format!("{} at {width}x{height}", self.name),
             format: self.format.clone(),
@@ -117,9 +135,13 @@ impl EnvMap {
     /// with the layout's own direction -> texel mapping
     /// ([`sh9::layout::sample_bilinear`]), the one the projection used, so
     /// any layout appears where its coefficients say it is.
-    pub fn display_latlong(&self, h: usize) -> Result<Vec<f32>, String> {
+    ///
+    /// # Errors
+    /// [`ViewerError::Core`] when `2h` overflows (a latlong of that height
+    /// cannot be built).
+    pub fn display_latlong(&self, h: usize) -> Result<Vec<f32>, ViewerError> {
         let h = h.max(1);
-        let target = EnvLayout::new(LayoutKind::LatLong, 2 * h, h).map_err(|e| e.to_string())?;
+        let target = EnvLayout::new(LayoutKind::LatLong, 2 * h, h)?;
         let view = self.view();
         let mut out = Vec::with_capacity(8 * h * h);
         for y in 0..h {
@@ -188,7 +210,10 @@ mod tests {
             layout: Some("cube-ish".into()),
             ..DecodeOptions::default()
         };
-        let e = EnvMap::decode(&bytes, "c.pfm", &opts).err().unwrap();
+        let e = EnvMap::decode(&bytes, "c.pfm", &opts)
+            .err()
+            .unwrap()
+            .to_string();
         assert_eq!(
             e,
             format!(
@@ -212,10 +237,13 @@ mod tests {
             "junk.hdr",
             &DecodeOptions::default(),
         )
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("junk.hdr") && !e.contains('\n'), "{e}");
         let bytes = pfm(8, 4, |x, _| if x == 3 { [f32::NAN; 3] } else { [1.0; 3] });
-        let e = EnvMap::decode(&bytes, "n.pfm", &DecodeOptions::default()).unwrap_err();
+        let e = EnvMap::decode(&bytes, "n.pfm", &DecodeOptions::default())
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("NaN"), "{e}");
         let opts = DecodeOptions {
             sanitize: true,

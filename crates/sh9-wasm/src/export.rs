@@ -5,17 +5,28 @@
 use serde_json::{json, Value};
 use sh9::{basis, Frame, ShCoeffs};
 
-/// Formats the page offers besides `json`: any name
+use crate::ViewerError;
+
+/// The text of export format `id`: `json` (sh9's own document) or any name
 /// [`sh9_export::Format::from_name`] accepts.
-pub fn export_text(id: &str, c: &ShCoeffs, name: &str, notes: &[String]) -> Result<String, String> {
+///
+/// # Errors
+/// [`ViewerError::NonFiniteCoefficients`] for a NaN or infinite value;
+/// [`ViewerError::UnknownFormat`] for an unknown `id`.
+pub fn export_text(
+    id: &str,
+    c: &ShCoeffs,
+    name: &str,
+    notes: &[String],
+) -> Result<String, ViewerError> {
     if !c.is_finite() {
-        return Err("coefficients must be finite".into());
+        return Err(ViewerError::NonFiniteCoefficients);
     }
     if id.eq_ignore_ascii_case("json") {
         return Ok(json_document(c, name, notes));
     }
-    let format =
-        sh9_export::Format::from_name(id).ok_or_else(|| format!("unknown export format '{id}'"))?;
+    let format = sh9_export::Format::from_name(id)
+        .ok_or_else(|| ViewerError::UnknownFormat(id.to_owned()))?;
     // Formats without an engine frame (shaders, glTF) are written in the
     // probe frame: the world frame of the page and of sh9.wgsl.
     let src = sh9_export::Source {

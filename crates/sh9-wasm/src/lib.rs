@@ -18,6 +18,7 @@
 
 pub mod bindings;
 pub mod envmap;
+pub mod error;
 pub mod export;
 pub mod maps;
 pub mod preview;
@@ -25,3 +26,4 @@ pub mod rotation;
 pub mod shaping;
 
 pub use envmap::{DecodeOptions, EnvMap};
+pub use error::ViewerError;

@@ -9,9 +9,11 @@ use sh9::layout::{EnvLayout, Layout, LayoutKind};
 use sh9::metrics;
 use sh9::ShCoeffs;
 
+use crate::ViewerError;
+
 /// Unit direction of texel `(x, y)` of a `w x h` latlong.
-fn latlong_dirs(w: usize, h: usize) -> Result<Vec<[f64; 3]>, String> {
-    let ll = EnvLayout::new(LayoutKind::LatLong, w, h).map_err(|e| e.to_string())?;
+fn latlong_dirs(w: usize, h: usize) -> Result<Vec<[f64; 3]>, ViewerError> {
+    let ll = EnvLayout::new(LayoutKind::LatLong, w, h)?;
     let mut out = Vec::with_capacity(w * h);
     for y in 0..h {
         for x in 0..w {
@@ -23,7 +25,10 @@ fn latlong_dirs(w: usize, h: usize) -> Result<Vec<[f64; 3]>, String> {
 
 /// `E(n) = sum_lm A_l L_lm Y_lm(n)` (RH2001 eq. 8) at every texel of a
 /// `w x h` latlong, RGB `f32`, row 0 at the top.
-pub fn sh_irradiance_map(c: &ShCoeffs, w: usize, h: usize) -> Result<Vec<f32>, String> {
+///
+/// # Errors
+/// [`ViewerError::Core`] for an empty size.
+pub fn sh_irradiance_map(c: &ShCoeffs, w: usize, h: usize) -> Result<Vec<f32>, ViewerError> {
     let dirs = latlong_dirs(w, h)?;
     let mut out = Vec::with_capacity(3 * w * h);
     for d in dirs {
@@ -53,8 +58,11 @@ const LUMA: [f64; 3] = [0.2126, 0.7152, 0.0722];
 /// straddles the horizon of n, so replacing the cell by one light at its
 /// weighted mean direction is exact up to the kernel's curvature there;
 /// with n = 64 (cells of 2.8 degrees) that error is well under 1% of E.
-pub fn bin_lights(map: &EnvMap, n: usize) -> Result<PointLights, String> {
-    let grid = EnvLayout::new(LayoutKind::LatLong, 2 * n, n).map_err(|e| e.to_string())?;
+///
+/// # Errors
+/// [`ViewerError::Core`] for `n = 0`.
+pub fn bin_lights(map: &EnvMap, n: usize) -> Result<PointLights, ViewerError> {
+    let grid = EnvLayout::new(LayoutKind::LatLong, 2 * n, n)?;
     let cells = 2 * n * n;
     let mut power = vec![[0.0f64; 3]; cells];
     let mut wdir = vec![[0.0f64; 3]; cells];
@@ -106,12 +114,15 @@ pub fn bin_lights(map: &EnvMap, n: usize) -> Result<PointLights, String> {
 /// Exact irradiance `E(n) = sum_i P_i max(0, n . d_i)` of the lights,
 /// rotated by `r` (a light at `d` of the map shines from `r d`), at every
 /// texel of a `w x h` latlong: RGB `f32`, row 0 at the top.
+///
+/// # Errors
+/// [`ViewerError::Core`] for an empty size.
 pub fn exact_irradiance_map(
     lights: &PointLights,
     r: &Mat3,
     w: usize,
     h: usize,
-) -> Result<Vec<f32>, String> {
+) -> Result<Vec<f32>, ViewerError> {
     let dirs = latlong_dirs(w, h)?;
     // Rotating the lights by r equals evaluating the unrotated sum at r^T n.
     let rt = transpose(r);
@@ -149,27 +160,29 @@ pub struct ErrorStats {
 /// [`ErrorStats`] of the nine-term map `sh` against the exact map `exact`
 /// (RGB `f32`, row 0 at the top) of the lighting `c`, whose L00 gives Phi
 /// ([`sh9::metrics::total_intensity`]; invariant under rotation).
+///
+/// # Errors
+/// [`ViewerError::MapLength`] unless both maps hold `3 * w * h` floats;
+/// [`ViewerError::Core`] for an empty size.
 pub fn error_stats(
     sh: &[f32],
     exact: &[f32],
     w: usize,
     h: usize,
     c: &ShCoeffs,
-) -> Result<ErrorStats, String> {
+) -> Result<ErrorStats, ViewerError> {
     if sh.len() != 3 * w * h || exact.len() != sh.len() {
-        return Err(format!(
-            "irradiance maps must both hold {} floats",
-            3 * w * h
-        ));
+        return Err(ViewerError::MapLength {
+            expected: 3 * w * h,
+        });
     }
-    let ll = EnvLayout::new(LayoutKind::LatLong, w, h).map_err(|e| e.to_string())?;
+    let ll = EnvLayout::new(LayoutKind::LatLong, w, h)?;
     let rgb = |v: &[f32]| -> Vec<[f64; 3]> {
         v.chunks_exact(3)
             .map(|p| [f64::from(p[0]), f64::from(p[1]), f64::from(p[2])])
             .collect()
     };
-    let report = metrics::compare_maps(&rgb(sh), &rgb(exact), &ll, metrics::total_intensity(c))
-        .map_err(|e| e.to_string())?;
+    let report = metrics::compare_maps(&rgb(sh), &rgb(exact), &ll, metrics::total_intensity(c))?;
     let mut min_sh = [f64::INFINITY; 3];
     for p in sh.chunks_exact(3) {
         for c in 0..3 {

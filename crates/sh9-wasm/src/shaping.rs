@@ -5,9 +5,10 @@
 use sh9::window::{self, Window};
 use sh9::ShCoeffs;
 
-fn window_of(name: &str) -> Result<Window, String> {
-    Window::from_name(name)
-        .ok_or_else(|| format!("unknown window '{name}' (expected hann, lanczos or sinc4)"))
+use crate::ViewerError;
+
+fn window_of(name: &str) -> Result<Window, ViewerError> {
+    Window::from_name(name).ok_or_else(|| ViewerError::UnknownWindow(name.to_owned()))
 }
 
 /// Per channel: `[min E, x, y, z]` of the direction where it is reached.
@@ -21,19 +22,26 @@ pub fn min_irradiance(c: &ShCoeffs) -> [f64; 12] {
     out
 }
 
-pub fn apply(c: &ShCoeffs, name: &str, cutoff: f64) -> Result<ShCoeffs, String> {
+/// The coefficients windowed by the family `name` at `cutoff` bands.
+///
+/// # Errors
+/// [`ViewerError::BadCutoff`] unless `cutoff` is positive and finite;
+/// [`ViewerError::UnknownWindow`] for an unknown family.
+pub fn apply(c: &ShCoeffs, name: &str, cutoff: f64) -> Result<ShCoeffs, ViewerError> {
     if !(cutoff > 0.0 && cutoff.is_finite()) {
-        return Err(format!(
-            "window cutoff must be a positive number of bands, got {cutoff}"
-        ));
+        return Err(ViewerError::BadCutoff(cutoff));
     }
     Ok(window::apply(c, window_of(name)?, cutoff))
 }
 
 /// `(cutoff, coefficients)`: the mildest window of the family with E >= 0;
 /// cutoff `None` when none is needed.
-pub fn auto(c: &ShCoeffs, name: &str) -> Result<(Option<f64>, ShCoeffs), String> {
-    let a = window::auto(c, window_of(name)?).map_err(|e| e.to_string())?;
+///
+/// # Errors
+/// [`ViewerError::UnknownWindow`] for an unknown family;
+/// [`ViewerError::Core`] when no window helps (a negative mean radiance).
+pub fn auto(c: &ShCoeffs, name: &str) -> Result<(Option<f64>, ShCoeffs), ViewerError> {
+    let a = window::auto(c, window_of(name)?)?;
     Ok((a.cutoff, a.coeffs))
 }
 
