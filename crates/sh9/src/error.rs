@@ -92,11 +92,34 @@ pub enum Error {
     Reflection,
     /// A progress callback asked to stop.
     Cancelled,
+    /// Rows fed to a [`crate::projection::StreamProjector`] that do not fit
+    /// its image: past the last row, twice, not whole rows, or missing at
+    /// the end (`rows` rows from row `first`).
+    StreamRows {
+        /// What is wrong with the rows.
+        what: &'static str,
+        /// The first row concerned.
+        first: usize,
+        /// How many rows.
+        rows: usize,
+        /// The image's height.
+        height: usize,
+    },
 }
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            Error::StreamRows {
+                what,
+                first,
+                rows,
+                height,
+            } => write!(
+                f,
+                "rows {first}..{} of an image {height} rows tall: {what}",
+                first + rows
+            ),
             Error::EmptyImage { width, height } => write!(f, "image is {width}x{height}: empty"),
             Error::SizeOverflow { width, height } => {
                 write!(f, "image size {width}x{height} overflows")

@@ -15,6 +15,9 @@ use crate::error::Error;
 use crate::image::ImageView;
 use crate::layout::{EnvLayout, LatLong, Layout};
 
+mod stream;
+pub use stream::StreamProjector;
+
 /// One radiance sample of a custom layout.
 #[derive(Clone, Copy, Debug)]
 pub struct Sample {
@@ -105,24 +108,29 @@ pub fn project(img: &ImageView, layout: &EnvLayout) -> Result<ShCoeffs, Error> {
 /// [`Error::ImageLayoutMismatch`] when the image and layout sizes differ.
 pub fn project_detailed(img: &ImageView, layout: &EnvLayout) -> Result<Projection, Error> {
     Error::check_image_layout(img, layout)?;
-    let acc = match layout {
-        EnvLayout::LatLong(ll) => rows_reduce(img.height, |y| latlong_row(img, ll, y)),
-        EnvLayout::Angular(a) => rows_reduce(img.height, |y| table_row(img, a.row_tables(y), y)),
-        EnvLayout::MirrorBall(m) => rows_reduce(img.height, |y| table_row(img, m.row_tables(y), y)),
-        EnvLayout::Cube(c) => rows_reduce(img.height, |y| {
-            let row = img.row(y);
+    let acc = rows_reduce(img.height, |y| row_sum(layout, img.row(y), y));
+    Ok(Projection {
+        coeffs: acc.coeffs(),
+        solid_angle_sum: acc.solid_angle(),
+    })
+}
+
+/// The sums of row `y` of an image laid out as `layout` (`row`: its
+/// `3 * width` floats): the one per-row kernel of [`project_detailed`] and
+/// [`StreamProjector`], so both give the same bits.
+pub(crate) fn row_sum(layout: &EnvLayout, row: &[f32], y: usize) -> Accumulator {
+    match layout {
+        EnvLayout::LatLong(ll) => latlong_row(row, ll, y),
+        EnvLayout::Angular(d) | EnvLayout::MirrorBall(d) => table_row(row, d.row_tables(y)),
+        EnvLayout::Cube(c) => {
             let mut acc = Accumulator::new();
             c.visit_row(y, |x, d, w| {
                 let p = &row[3 * x..3 * x + 3];
                 acc.add(d, w, [p[0] as f64, p[1] as f64, p[2] as f64]);
             });
             acc
-        }),
-    };
-    Ok(Projection {
-        coeffs: acc.coeffs(),
-        solid_angle_sum: acc.solid_angle(),
-    })
+        }
+    }
 }
 
 /// Projects any layout through the generic per-texel path (no fast path);
@@ -206,7 +214,7 @@ pub fn project_samples(samples: impl IntoIterator<Item = Sample>) -> ShCoeffs {
 /// summation order, and hence every bit of the result, is the same on any
 /// number of threads and from run to run: partial sums of fixed row blocks
 /// are merged in row order.
-const ROWS_PER_TASK: usize = 16;
+pub(crate) const ROWS_PER_TASK: usize = 16;
 
 fn rows_reduce(h: usize, f: impl Fn(usize) -> Accumulator + Sync) -> Accumulator {
     rows_reduce_with(h, f, Accumulator::new, Accumulator::merge)
@@ -244,7 +252,7 @@ pub(crate) fn rows_reduce_with<T>(
 }
 
 /// Rows `[b * ROWS_PER_TASK, ...)` summed in order.
-fn block_sum<T>(
+pub(crate) fn block_sum<T>(
     b: usize,
     h: usize,
     f: impl Fn(usize) -> T,
@@ -257,8 +265,7 @@ fn block_sum<T>(
 
 /// One row of a layout with precomputed direction and solid-angle tables
 /// (the disc layouts): a monomorphic loop, no per-texel closure call.
-fn table_row(img: &ImageView, (dirs, omega): (&[[f32; 3]], &[f64]), y: usize) -> Accumulator {
-    let row = img.row(y);
+fn table_row(row: &[f32], (dirs, omega): (&[[f32; 3]], &[f64])) -> Accumulator {
     let mut acc = Accumulator::new();
     for ((d, &w), p) in dirs.iter().zip(omega.iter()).zip(row.chunks_exact(3)) {
         if w > 0.0 {
@@ -288,8 +295,8 @@ fn generic_row(img: &ImageView, layout: &(impl Layout + ?Sized), y: usize) -> Ac
 /// The row needs the sums over columns of `L` times the column integrals of
 /// `1, cp, sp, cp^2, sp cp` (5 multiply-adds per channel and texel), then
 /// the row's polar integrals ([`crate::layout::latlong::RowIntegrals`]).
-fn latlong_row(img: &ImageView, ll: &LatLong, y: usize) -> Accumulator {
-    let s = column_sums(img.row(y), ll.column_integrals());
+fn latlong_row(row: &[f32], ll: &LatLong, y: usize) -> Accumulator {
+    let s = column_sums(row, ll.column_integrals());
     let k: BasisConsts = basis::consts();
     let p = ll.row_integrals(y);
     let mut acc = Accumulator::new();

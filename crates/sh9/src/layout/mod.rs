@@ -6,18 +6,18 @@
 //! angular light probe. Pixel coordinates are continuous, `(0, 0)` the top-left
 //! corner of the image and texel `(i, j)` covering `[i, i+1) x [j, j+1)`.
 
-mod angular;
 mod cube;
 mod disc;
+mod disc_tables;
 pub mod latlong;
-mod mirrorball;
 mod names;
+mod radial;
 
-pub use angular::Angular;
 pub use cube::{CubeArrangement, CubeFace, CubeLayout};
+pub use disc::DiscLayout;
 pub use latlong::LatLong;
-pub use mirrorball::MirrorBall;
 pub use names::{UnknownLayout, LAYOUT_NAMES};
+pub use radial::RadialMap;
 
 use crate::error::Error;
 use crate::image::ImageView;
@@ -161,10 +161,10 @@ pub trait Layout: Send + Sync {
 pub enum EnvLayout {
     /// [`LayoutKind::LatLong`].
     LatLong(LatLong),
-    /// [`LayoutKind::Angular`].
-    Angular(Angular),
-    /// [`LayoutKind::MirrorBall`].
-    MirrorBall(MirrorBall),
+    /// A [`DiscLayout`] under [`RadialMap::Angular`].
+    Angular(DiscLayout),
+    /// A [`DiscLayout`] under [`RadialMap::MirrorBall`].
+    MirrorBall(DiscLayout),
     /// [`LayoutKind::VCross`], [`LayoutKind::HCross`] or [`LayoutKind::Faces`].
     Cube(CubeLayout),
 }
@@ -199,13 +199,13 @@ impl EnvLayout {
                 if width != height {
                     return bad("square");
                 }
-                EnvLayout::Angular(Angular::new(width))
+                EnvLayout::Angular(DiscLayout::new(RadialMap::Angular, width))
             }
             LayoutKind::MirrorBall => {
                 if width != height {
                     return bad("square");
                 }
-                EnvLayout::MirrorBall(MirrorBall::new(width))
+                EnvLayout::MirrorBall(DiscLayout::new(RadialMap::MirrorBall, width))
             }
             LayoutKind::VCross => {
                 if !width.is_multiple_of(3) || 4 * width != 3 * height {
@@ -241,8 +241,7 @@ impl EnvLayout {
     fn inner(&self) -> &dyn Layout {
         match self {
             EnvLayout::LatLong(l) => l,
-            EnvLayout::Angular(l) => l,
-            EnvLayout::MirrorBall(l) => l,
+            EnvLayout::Angular(l) | EnvLayout::MirrorBall(l) => l,
             EnvLayout::Cube(l) => l,
         }
     }

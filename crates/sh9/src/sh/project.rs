@@ -95,20 +95,11 @@ fn project_bands(img: &ImageView, layout: &EnvLayout, bands: usize, lo: usize) -
             let primed = ShN::from_rows(primed).expect("bands checked");
             return rotate::rotate(&primed, &PRIMED_TO_PROBE);
         }
-        EnvLayout::Angular(a) => {
+        EnvLayout::Angular(d) | EnvLayout::MirrorBall(d) => {
             let basis = Basis::new(bands);
             rows_reduce_with(
                 img.height,
-                |y| table_row(img, a.row_tables(y), y, &basis, lo),
-                zero,
-                merge,
-            )
-        }
-        EnvLayout::MirrorBall(m) => {
-            let basis = Basis::new(bands);
-            rows_reduce_with(
-                img.height,
-                |y| table_row(img, m.row_tables(y), y, &basis, lo),
+                |y| table_row(img, d.row_tables(y), y, &basis, lo),
                 zero,
                 merge,
             )

@@ -1,0 +1,549 @@
+//! Per-texel tables of a disc layout: the exact solid angle and the
+//! direction of every texel of an `n x n` image (see [`super::radial`] for
+//! the maps and the disc coordinates).
+//!
+//! ## Exact texel solid angles by Green's theorem
+//! For a radial map with solid-angle density `g(r)` (sr per unit disc area)
+//! and `G(r) = integral_0^r g(s) s ds`, the field `F = G(r) / r^2 * (X, Y)`
+//! has divergence `g`, so the solid angle of any region R of the disc is the
+//! boundary flux `integral over dR of h (X dY - Y dX)`, `h = G / r^2` (Green's
+//! theorem in the plane). For a texel rectangle clipped by the disc the
+//! boundary is the part of its four edges inside the disc plus arcs of the
+//! rim, where `h = G(1)` and `X dY - Y dX = dphi`:
+//!
+//! `Omega = Xb V(Xb) - Xa V(Xa) + Yb H(Yb) - Ya H(Ya) + G(1) * arc`
+//!
+//! with `V(c)` the integral of `h` along the inside part of the vertical edge
+//! `X = c`, `H(c)` likewise for horizontal edges. `G(1) = 2` for both maps
+//! (the rim integral alone must give 4 pi). Each edge integral is computed
+//! once and shared by the two texels it separates, so the texel solid angles
+//! sum to 4 pi to rounding whatever the quadrature error.
+//!
+//! ## Symmetry: one edge table for the whole disc
+//! In units of `1 / n` every edge lies on a line `|c| = k / n` and spans
+//! `[m, m + 2] / n`, with `k` and `m` of the parity of `n`. `h` depends on
+//! `r^2 = c^2 + t^2` only, so the integral is the same on the lines `X = +-c`
+//! and `Y = +-c` (the disc's 8-fold symmetry) and on the mirrored span
+//! `[-m - 2, -m]`. One table indexed by `(|k|, canonical m)` serves all four
+//! edges of every texel: `(n/2 + 1) x ceil(n/2)` integrals, an eighth of the
+//! `2 n (n + 1)` edges.
+//!
+//! ## Quadrature and its error bound
+//! Each edge integral is 3-node Gauss-Legendre on pieces of at most 1/64.
+//! Its error on a piece of length L is `L^7 (3!)^4 / (7 (6!)^3) f^(6)(xi) =
+//! L^7 / 2016000 * f^(6)(xi)` (Abramowitz & Stegun 25.4.30) for
+//! `f(t) = h(c^2 + t^2)`. `h` is a power series in `u = r^2` with
+//! coefficients `|a_k| = pi^2k / (2k)!`, so `|f^(6)|` is at most the sixth
+//! derivative at t = 1 of the majorant `sum_k |a_k| (1 + t^2)^(k-1)` (every
+//! coefficient non-negative; `c^2 <= 1`). The test `quadrature_error_bound`
+//! computes that majorant (about 1.5e3) and the bound: below 2e-16 on a
+//! 1/64 piece and below 1e-22 on a texel edge of a 1000 x 1000 probe, far
+//! under the 1e-6 per texel the layout promises (`tests/disc_tables.rs`
+//! checks every texel against the previous 4-node table).
+
+use super::radial::{Kernel, RadialMap};
+use crate::quadrature::gauss_legendre;
+
+/// Gauss-Legendre nodes per piece of an edge.
+pub(crate) const EDGE_NODES: usize = 3;
+/// Pieces per unit length of an edge (pieces are at most `1 / PIECES_PER_UNIT`).
+pub(crate) const PIECES_PER_UNIT: f64 = 64.0;
+/// Subsamples per side for the mean direction of a rim texel.
+const RIM_SUB: usize = 16;
+
+/// Per-texel tables of a disc layout: exact solid angles and the direction
+/// of each texel (the centre direction, or the mean direction for rim
+/// texels), stored as f32 (the input radiance is f32; a unit vector in f32 is
+/// off by at most 6e-8, far below the projection's discretisation error).
+/// Precomputing them takes the radial map out of the projection's inner loop.
+#[derive(Debug)]
+pub(crate) struct DiscTables {
+    pub n: usize,
+    pub omega: Vec<f64>,
+    pub dirs: Vec<[f32; 3]>,
+}
+
+/// Where a texel lies against the disc.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Place {
+    Inside,
+    Rim,
+    Outside,
+}
+
+/// Texel `(i, j)` in integer disc units (`1 / n`): `[xa, xa + 2] x [ya, ya + 2]`.
+#[derive(Clone, Copy)]
+struct Cell {
+    xa: i64,
+    ya: i64,
+}
+
+impl Cell {
+    fn new(n: usize, i: usize, j: usize) -> Self {
+        let n = n as i64;
+        Cell {
+            xa: 2 * i as i64 - n,
+            ya: n - 2 * j as i64 - 2,
+        }
+    }
+
+    /// The image of this cell in the octant `0 <= Y <= X` (in integer units
+    /// a span `[a, a + 2]` with `a < -1` mirrors to `[-a - 2, -a]`), so that
+    /// the eight mirror images of a texel get the same solid angle bit for
+    /// bit (the same sum in the same order).
+    fn canonical(self) -> Self {
+        let fold = |a: i64| if a < -1 { -a - 2 } else { a };
+        let (x, y) = (fold(self.xa), fold(self.ya));
+        Cell {
+            xa: x.max(y),
+            ya: x.min(y),
+        }
+    }
+
+    /// Exact, in integers: inside when the far corner is in the disc, outside
+    /// when the nearest point is not, else cut by the rim.
+    fn place(self, n: usize) -> Place {
+        let n2 = (n * n) as i64;
+        let far = |a: i64| a.abs().max((a + 2).abs());
+        let near = |a: i64| {
+            if a < 0 && a + 2 > 0 {
+                0
+            } else {
+                a.abs().min((a + 2).abs())
+            }
+        };
+        let (fx, fy, nx, ny) = (far(self.xa), far(self.ya), near(self.xa), near(self.ya));
+        if fx * fx + fy * fy <= n2 {
+            Place::Inside
+        } else if nx * nx + ny * ny >= n2 {
+            Place::Outside
+        } else {
+            Place::Rim
+        }
+    }
+}
+
+/// The edge integrals, one per `(|k|, canonical m)` (see the module notes).
+struct EdgeTable {
+    n: usize,
+    cols: usize,
+    v: Vec<f64>,
+}
+
+impl EdgeTable {
+    fn new(n: usize, k: &Kernel) -> Self {
+        let (x, w) = gauss_legendre(EDGE_NODES);
+        let odd = (n % 2) as i64;
+        let rows = n / 2 + 1;
+        let cols = n.div_ceil(2);
+        let nf = n as f64;
+        let mut v = vec![0.0; rows * cols];
+        fill_rows(&mut v, cols, |p, row| {
+            let kk = 2 * p as i64 + odd;
+            if kk >= n as i64 {
+                return;
+            }
+            let c = kk as f64 / nf;
+            let c2 = c * c;
+            let half = (((n as i64 - kk) * (n as i64 + kk)) as f64).sqrt() / nf;
+            // The nodes of every piece of the line, h on all of them at once,
+            // then the sums of gauss_pieces in its order.
+            let mut spans = Vec::with_capacity(cols);
+            let mut u = Vec::with_capacity(cols * EDGE_NODES);
+            for q in 0..cols {
+                let m = 2 * q as i64 - odd;
+                let lo = (m as f64 / nf).max(-half);
+                let hi = ((m + 2) as f64 / nf).min(half);
+                if hi > lo {
+                    let (pieces, step) = split(lo, hi);
+                    for piece in 0..pieces {
+                        let mid = lo + (piece as f64 + 0.5) * step;
+                        u.extend(x.iter().map(|xi| {
+                            let t = mid + 0.5 * step * xi;
+                            c2 + t * t
+                        }));
+                    }
+                    spans.push((q, pieces, step));
+                }
+            }
+            let mut f = vec![0.0; u.len()];
+            k.h_many(&u, &mut f);
+            let mut f = f.chunks_exact(EDGE_NODES);
+            for (q, pieces, step) in spans {
+                let mut total = 0.0;
+                for _ in 0..pieces {
+                    let fs = f.next().expect("one chunk per piece");
+                    let mut s = 0.0;
+                    for (wi, fi) in w.iter().zip(fs) {
+                        s += wi * fi;
+                    }
+                    total += s * (0.5 * step);
+                }
+                row[q] = total;
+            }
+        });
+        Self { n, cols, v }
+    }
+
+    /// The integral of `h` along the line `|c| = line / n` over
+    /// `[start, start + 2] / n`.
+    #[inline]
+    fn get(&self, line: i64, start: i64) -> f64 {
+        let m = if start >= -1 { start } else { -start - 2 };
+        let p = (line.unsigned_abs() >> 1) as usize;
+        let q = ((m + 1) >> 1) as usize;
+        debug_assert!(p <= self.n / 2 && q < self.cols);
+        self.v[p * self.cols + q]
+    }
+
+    /// Green's-theorem solid angle of a texel (rim arc included).
+    fn omega(&self, cell: Cell, place: Place) -> f64 {
+        let Cell { xa, ya } = cell;
+        let (xb, yb) = (xa + 2, ya + 2);
+        let edges = xb as f64 * self.get(xb, ya) - xa as f64 * self.get(xa, ya)
+            + yb as f64 * self.get(yb, xa)
+            - ya as f64 * self.get(ya, xa);
+        let mut om = edges / self.n as f64;
+        if place == Place::Rim {
+            let s = |a: i64| a as f64 / self.n as f64;
+            // G(1) = 2 for both maps (module notes).
+            om += 2.0 * rim_arc(s(xa), s(xb), s(ya), s(yb));
+        }
+        om.max(0.0)
+    }
+}
+
+/// The pieces of `[lo, hi]` (at most `1 / PIECES_PER_UNIT` long) and their length.
+fn split(lo: f64, hi: f64) -> (usize, f64) {
+    let pieces = ((hi - lo) * PIECES_PER_UNIT).ceil().max(1.0) as usize;
+    (pieces, (hi - lo) / pieces as f64)
+}
+
+/// Gauss-Legendre on `[lo, hi]` split as [`EdgeTable`] splits an edge, the
+/// same arithmetic with any rule (for the tests of the rule).
+#[cfg(test)]
+fn gauss_pieces(lo: f64, hi: f64, x: &[f64], w: &[f64], f: impl Fn(f64) -> f64) -> f64 {
+    let (pieces, step) = split(lo, hi);
+    let mut total = 0.0;
+    for piece in 0..pieces {
+        let mid = lo + (piece as f64 + 0.5) * step;
+        let mut s = 0.0;
+        for (xi, wi) in x.iter().zip(w) {
+            s += wi * f(mid + 0.5 * step * xi);
+        }
+        total += s * (0.5 * step);
+    }
+    total
+}
+
+/// Fills `out` by rows of `len` (`f(row index, row)`), in parallel with the
+/// `parallel` feature; every entry is computed alone, so the result does not
+/// depend on the thread count.
+fn fill_rows<T: Send>(out: &mut [T], len: usize, f: impl Fn(usize, &mut [T]) + Sync) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        out.par_chunks_mut(len.max(1))
+            .enumerate()
+            .for_each(|(j, row)| f(j, row));
+    }
+    #[cfg(not(feature = "parallel"))]
+    out.chunks_mut(len.max(1))
+        .enumerate()
+        .for_each(|(j, row)| f(j, row));
+}
+
+/// The solid angles of the texels of the octant `0 <= Y <= X` (canonical
+/// cells, [`Cell::canonical`]), `m x m` with `m = ceil(n / 2)`, indexed by
+/// `((xa + 1) / 2, (ya + 1) / 2)`; every other texel is one of their mirror
+/// images.
+struct Octant {
+    m: usize,
+    omega: Vec<f64>,
+}
+
+impl Octant {
+    fn new(n: usize, edges: &EdgeTable) -> Self {
+        let m = n.div_ceil(2);
+        let odd = (n % 2) as i64;
+        let mut omega = vec![0.0; m * m];
+        fill_rows(&mut omega, m, |ix, row| {
+            for (iy, out) in row.iter_mut().enumerate().take(ix + 1) {
+                let cell = Cell {
+                    xa: 2 * ix as i64 - odd,
+                    ya: 2 * iy as i64 - odd,
+                };
+                let place = cell.place(n);
+                if place != Place::Outside {
+                    *out = edges.omega(cell, place);
+                }
+            }
+        });
+        Self { m, omega }
+    }
+
+    #[inline]
+    fn get(&self, cell: Cell) -> f64 {
+        let c = cell.canonical();
+        let (ix, iy) = (((c.xa + 1) >> 1) as usize, ((c.ya + 1) >> 1) as usize);
+        self.omega[ix * self.m + iy]
+    }
+}
+
+impl DiscTables {
+    pub fn new(n: usize, map: RadialMap) -> Self {
+        let k = Kernel::new(map);
+        let octant = Octant::new(n, &EdgeTable::new(n, &k));
+        let rim = RimDirs::new(n, &k);
+        let mut omega = vec![0.0; n * n];
+        let mut dirs = vec![[0.0f32; 3]; n * n];
+        let nf = n as f64;
+        let n2 = (n * n) as f64;
+        // X and X^2 (in 1/n) of the texel centres, the same for every row.
+        let xs: Vec<f64> = (0..n)
+            .map(|i| (2 * i as i64 + 1 - n as i64) as f64 / nf)
+            .collect();
+        let a2: Vec<i64> = (0..n as i64)
+            .map(|i| (2 * i + 1 - n as i64).pow(2))
+            .collect();
+        let mut rows: Vec<(&mut [f64], &mut [[f32; 3]])> =
+            omega.chunks_mut(n).zip(dirs.chunks_mut(n)).collect();
+        fill_rows(&mut rows, 1, |j, slot| {
+            let (om_row, dir_row) = &mut slot[0];
+            let b = n as i64 - 2 * j as i64 - 1; // Y of the centre, in 1/n
+            let u: Vec<f64> = a2.iter().map(|a2| (a2 + b * b) as f64 / n2).collect();
+            let mut scratch = vec![0.0; 2 * n];
+            let mut centre = vec![[0.0f64; 3]; n];
+            k.dirs_row(&xs, b as f64 / nf, &u, &mut scratch, &mut centre);
+            for i in 0..n {
+                let cell = Cell::new(n, i, j);
+                let place = cell.place(n);
+                if place == Place::Outside {
+                    continue;
+                }
+                om_row[i] = octant.get(cell);
+                let d = match place {
+                    Place::Rim => rim.get(i, j),
+                    _ => centre[i],
+                };
+                dir_row[i] = [d[0] as f32, d[1] as f32, d[2] as f32];
+            }
+        });
+        drop(rows);
+        Self { n, omega, dirs }
+    }
+
+    #[inline]
+    pub fn direction(&self, x: usize, y: usize) -> Option<[f64; 3]> {
+        let i = y * self.n + x;
+        if self.omega[i] <= 0.0 {
+            return None;
+        }
+        let d = self.dirs[i];
+        Some([d[0] as f64, d[1] as f64, d[2] as f64])
+    }
+
+    /// Row `y` of the direction and solid-angle tables.
+    #[inline]
+    pub fn row(&self, y: usize) -> (&[[f32; 3]], &[f64]) {
+        let r = y * self.n..(y + 1) * self.n;
+        (&self.dirs[r.clone()], &self.omega[r])
+    }
+
+    pub fn for_each_in_row(&self, y: usize, f: &mut dyn FnMut(usize, [f64; 3], f64)) {
+        let (dirs, omega) = self.row(y);
+        for (x, (d, &w)) in dirs.iter().zip(omega.iter()).enumerate() {
+            if w > 0.0 {
+                f(x, [d[0] as f64, d[1] as f64, d[2] as f64], w);
+            }
+        }
+    }
+}
+
+/// Representative directions of the texels the rim cuts: the normalised
+/// solid-angle-weighted mean direction over the part of the texel inside
+/// the disc (16 x 16 subsamples). The centre of such a texel may lie outside
+/// the disc, and near the rim of an angular probe the map is so compressed
+/// that the centre point misrepresents the texel. Computed for the quadrant
+/// `X >= 0, Y >= 0` only; the other three are its mirror images (the sign of
+/// X or Y flips, the maps being radial).
+struct RimDirs {
+    n: usize,
+    /// Per row of the top half, the `(column, direction)` of its rim texels
+    /// in the right half, sorted by column.
+    rows: Vec<Vec<(usize, [f64; 3])>>,
+}
+
+impl RimDirs {
+    fn new(n: usize, k: &Kernel) -> Self {
+        let mut rows = vec![Vec::new(); n.div_ceil(2)];
+        fill_rows(&mut rows, 1, |j, slot| {
+            for i in n / 2..n {
+                let cell = Cell::new(n, i, j);
+                if cell.place(n) == Place::Rim {
+                    if let Some(d) = mean_direction(n, cell, k) {
+                        slot[0].push((i, d));
+                    }
+                }
+            }
+        });
+        Self { n, rows }
+    }
+
+    /// The rim direction of texel `(i, j)`, from its quadrant image.
+    fn get(&self, i: usize, j: usize) -> [f64; 3] {
+        let (iq, jq) = (i.max(self.n - 1 - i), j.min(self.n - 1 - j));
+        let row = &self.rows[jq];
+        let Ok(at) = row.binary_search_by_key(&iq, |e| e.0) else {
+            return [0.0, 0.0, -1.0];
+        };
+        let mut d = row[at].1;
+        if iq != i {
+            d[0] = -d[0];
+        }
+        if jq != j {
+            d[1] = -d[1];
+        }
+        d
+    }
+}
+
+fn mean_direction(n: usize, cell: Cell, k: &Kernel) -> Option<[f64; 3]> {
+    let s = 2.0 / n as f64;
+    let (xa, ya) = (cell.xa as f64 / n as f64, cell.ya as f64 / n as f64);
+    let mut acc = [0.0f64; 3];
+    for sj in 0..RIM_SUB {
+        let yy = ya + (sj as f64 + 0.5) * s / RIM_SUB as f64;
+        for si in 0..RIM_SUB {
+            let xx = xa + (si as f64 + 0.5) * s / RIM_SUB as f64;
+            let u = xx * xx + yy * yy;
+            if u >= 1.0 {
+                continue;
+            }
+            let g = k.g(u);
+            let d = k.dir(xx, yy, u);
+            for c in 0..3 {
+                acc[c] += g * d[c];
+            }
+        }
+    }
+    let len = (acc[0] * acc[0] + acc[1] * acc[1] + acc[2] * acc[2]).sqrt();
+    (len > 0.0).then(|| [acc[0] / len, acc[1] / len, acc[2] / len])
+}
+
+/// Length (in radians) of the unit circle inside the rectangle
+/// `[xa, xb] x [ya, yb]`.
+pub(crate) fn rim_arc(xa: f64, xb: f64, ya: f64, yb: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let corners = [(xa, ya), (xa, yb), (xb, ya), (xb, yb)];
+    if corners.iter().all(|&(x, y)| x * x + y * y < 1.0) {
+        return 0.0;
+    }
+    let mut ang: Vec<f64> = Vec::with_capacity(10);
+    for x in [xa, xb] {
+        if x.abs() <= 1.0 {
+            let a = x.acos();
+            ang.push(a);
+            ang.push(TAU - a);
+        }
+    }
+    for y in [ya, yb] {
+        if y.abs() <= 1.0 {
+            let a = y.asin();
+            ang.push(a.rem_euclid(TAU));
+            ang.push((PI - a).rem_euclid(TAU));
+        }
+    }
+    ang.push(0.0);
+    ang.push(TAU);
+    ang.sort_by(f64::total_cmp);
+    let mut arc = 0.0;
+    for w in ang.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if b - a <= 0.0 {
+            continue;
+        }
+        let (s, c) = (0.5 * (a + b)).sin_cos();
+        if c >= xa && c <= xb && s >= ya && s <= yb {
+            arc += b - a;
+        }
+    }
+    arc
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// `j`-th derivative at t = 1 of the majorant
+    /// `sum_k pi^2k / (2k)! (1 + t^2)^(k-1)` of `h(c^2 + t^2)` (module notes):
+    /// `(1 + t^2)^K = sum_i C(K, i) t^2i`, whose j-th derivative at 1 is
+    /// `sum_i C(K, i) (2i)! / (2i - j)!`.
+    fn majorant_derivative(j: usize) -> f64 {
+        let mut total = 0.0;
+        let mut a = 1.0; // pi^2k / (2k)!
+        for k in 1..60usize {
+            a *= PI * PI / ((2 * k - 1) * (2 * k)) as f64;
+            let mut binom = 1.0; // C(k - 1, i)
+            let mut inner = 0.0;
+            for i in 0..k {
+                if 2 * i >= j {
+                    let falling: f64 = (0..j).map(|q| (2 * i - q) as f64).product();
+                    inner += binom * falling;
+                }
+                binom = binom * (k - 1 - i) as f64 / (i + 1) as f64;
+            }
+            total += a * inner;
+        }
+        total
+    }
+
+    /// The Gauss-Legendre error bound of the edge integrals (module notes):
+    /// `L^(2m+1) (m!)^4 / ((2m+1) ((2m)!)^3) max |f^(2m)|`.
+    #[test]
+    fn quadrature_error_bound() {
+        let m = EDGE_NODES;
+        let fact = |q: usize| (1..=q).map(|v| v as f64).product::<f64>();
+        let c = fact(m).powi(4) / ((2 * m + 1) as f64 * fact(2 * m).powi(3));
+        assert!((c * 2016000.0 - 1.0).abs() < 1e-12, "3-node constant");
+        let d = majorant_derivative(2 * m);
+        assert!(d > 1e3 && d < 2e3, "majorant {d}");
+        let piece = 1.0 / PIECES_PER_UNIT;
+        let bound = |l: f64| l.powi(2 * m as i32 + 1) * c * d;
+        assert!(bound(piece) < 2e-16, "{}", bound(piece));
+        assert!(bound(2.0 / 1000.0) < 1e-22, "{}", bound(2.0 / 1000.0));
+        // The smallest interior texel of a 1000 x 1000 angular probe (next
+        // to the rim, density ~ pi^2 (1 - r)) has about 5e-8 sr; its four
+        // edges err by 4e-22 at most, 1e-14 relative.
+    }
+
+    /// The bound is not vacuous: a cruder rule (1 node, the midpoint) on
+    /// the same piece misses the precise integral by more than its bound
+    /// for 3 nodes, and 3 nodes meet theirs.
+    #[test]
+    fn three_nodes_meet_the_bound_on_a_steep_edge() {
+        let k = Kernel::new(RadialMap::Angular);
+        let (c2, lo, hi) = (0.25, 0.5, 0.5 + 1.0 / PIECES_PER_UNIT);
+        let f = |t: f64| k.h(c2 + t * t);
+        let (x40, w40) = gauss_legendre(40);
+        let precise = gauss_pieces(lo, hi, &x40, &w40, f);
+        let (x3, w3) = gauss_legendre(3);
+        let (x1, w1) = gauss_legendre(1);
+        let e3 = (gauss_pieces(lo, hi, &x3, &w3, f) - precise).abs();
+        let e1 = (gauss_pieces(lo, hi, &x1, &w1, f) - precise).abs();
+        assert!(e3 < 2e-16 + 1e-17, "3 nodes {e3}");
+        assert!(e1 > 1e-9, "1 node {e1}");
+    }
+
+    #[test]
+    fn texel_places_are_exact_at_the_rim() {
+        // n = 5: texel (4, 2) spans X in [0.6, 1], Y in [-0.2, 0.2]: cut.
+        assert!(Cell::new(5, 4, 2).place(5) == Place::Rim);
+        // n = 2: the four texels are quarter discs cut by the rim.
+        assert!(Cell::new(2, 0, 0).place(2) == Place::Rim);
+        // n = 10: corner texel (0, 0), nearest point (-0.8, 0.8), r > 1.
+        assert!(Cell::new(10, 0, 0).place(10) == Place::Outside);
+        assert!(Cell::new(10, 5, 5).place(10) == Place::Inside);
+    }
+}
