@@ -22,7 +22,7 @@ usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 if [ "${1:-}" = "--mutate" ]; then
   SH9_MUTATE_DECODERS="${SH9_MUTATE_DECODERS:-10000}" \
   SH9_MUTATE_MESHES="${SH9_MUTATE_MESHES:-1000}" \
-    exec nice -n 19 cargo test -p sh9-render --test mutate -- --nocapture
+    exec nice -n 19 cargo test -p sh9-mesh --test mutate -- --nocapture
 fi
 [ $# -eq 2 ] || usage
 target="$1"; secs="$2"

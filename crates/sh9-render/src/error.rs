@@ -1,9 +1,8 @@
-//! The one error type of the crate. Every failure — no GPU, a bad scene file,
-//! a device error — comes back as a [`RenderError`]; nothing panics on bad
-//! input.
+//! The one error type of the crate. Every failure — no GPU, a bad scene file
+//! (a [`MeshError`] of `sh9-mesh`, kept as the source), a device error —
+//! comes back as a [`RenderError`]; nothing panics on bad input.
 
-use crate::limits::Limit;
-use crate::refs::Refusal;
+use sh9_mesh::MeshError;
 use std::fmt;
 
 /// How to get a GPU adapter on a machine without one (Debian/Ubuntu).
@@ -25,29 +24,11 @@ pub enum RenderError {
     Device(String),
     /// A validation or out-of-memory error reported by wgpu while rendering.
     Gpu(String),
-    /// A scene file could not be read or parsed (`file`, reason).
-    Scene { file: String, reason: String },
-    /// A mesh goes beyond one of its [`crate::MeshLimits`]: `what` (the mesh
-    /// file, a buffer, a texture, ...) needs `needed` of `limit`, more than
-    /// `max`. Raised before the allocation it would need.
-    MeshLimit {
-        file: String,
-        what: String,
-        limit: Limit,
-        needed: u64,
-        max: u64,
-    },
-    /// A mesh refers to a file (`reference`, as written in the mesh) that it
-    /// may not read.
-    MeshReference {
-        file: String,
-        reference: String,
-        refusal: Refusal,
-    },
-    /// The scene holds no triangle to draw.
+    /// A mesh load failed (kept as the
+    /// [`source`](std::error::Error::source)).
+    Mesh(MeshError),
+    /// An uploaded scene holds nothing to draw.
     EmptyScene(String),
-    /// A texture image could not be read or decoded.
-    Texture { file: String, reason: String },
     /// An argument out of range (image size, camera, ...).
     Invalid(String),
     /// Writing the output image failed.
@@ -59,15 +40,6 @@ pub enum RenderError {
     BadBackground(String),
     /// The `env` background was asked for without an environment map.
     BackgroundNeedsEnvironment,
-}
-
-impl RenderError {
-    pub(crate) fn scene(file: impl fmt::Display, reason: impl fmt::Display) -> Self {
-        RenderError::Scene {
-            file: file.to_string(),
-            reason: reason.to_string(),
-        }
-    }
 }
 
 impl fmt::Display for RenderError {
@@ -89,32 +61,8 @@ impl fmt::Display for RenderError {
             }
             RenderError::Device(m) => write!(f, "could not create a GPU device: {m}"),
             RenderError::Gpu(m) => write!(f, "GPU error: {m}"),
-            RenderError::Scene { file, reason } => write!(f, "{file}: {reason}"),
-            RenderError::MeshLimit {
-                file,
-                what,
-                limit,
-                needed,
-                max,
-            } => {
-                let unit = limit.unit();
-                let needed = if *needed == u64::MAX {
-                    "more than 2^64".to_string()
-                } else {
-                    needed.to_string()
-                };
-                write!(
-                    f,
-                    "{file}: {what} needs {needed} {unit}, above the limit of {max} {unit}"
-                )
-            }
-            RenderError::MeshReference {
-                file,
-                reference,
-                refusal,
-            } => write!(f, "{file}: refers to '{reference}': {refusal}"),
+            RenderError::Mesh(e) => write!(f, "{e}"),
             RenderError::EmptyScene(m) => write!(f, "nothing to render: {m}"),
-            RenderError::Texture { file, reason } => write!(f, "texture {file}: {reason}"),
             RenderError::Invalid(m) => write!(f, "{m}"),
             RenderError::Output(m) => write!(f, "{m}"),
             RenderError::Core(e) => write!(f, "{e}"),
@@ -132,6 +80,7 @@ impl std::error::Error for RenderError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             RenderError::Core(e) => Some(e),
+            RenderError::Mesh(e) => Some(e),
             _ => None,
         }
     }
@@ -140,5 +89,11 @@ impl std::error::Error for RenderError {
 impl From<sh9::Error> for RenderError {
     fn from(e: sh9::Error) -> Self {
         RenderError::Core(e)
+    }
+}
+
+impl From<MeshError> for RenderError {
+    fn from(e: MeshError) -> Self {
+        RenderError::Mesh(e)
     }
 }

@@ -8,7 +8,8 @@
 //! - [`shaders`](SHADER_SOURCE): one self-contained WGSL file
 //!   (`src/shaders/sh9.wgsl`), also loaded by the browser viewer;
 //! - scenes: Wavefront OBJ/MTL ([`obj`]), glTF 2.0 / GLB ([`gltf`]),
-//!   built-in spheres ([`shapes`]);
+//!   built-in spheres ([`shapes`]), loaded by the `sh9-mesh` crate (no GPU
+//!   dependency) and re-exported here;
 //! - an orbit [`camera`], 4x MSAA, the environment or a colour or nothing
 //!   as [`background`], exposure and tone mapping, PNG / OpenEXR output;
 //! - a CPU reference renderer of a sphere ([`cpu_ref`]) for the tests.
@@ -32,23 +33,12 @@ pub mod caption;
 pub mod cpu_ref;
 pub mod dynamic;
 pub mod error;
-pub mod gltf;
-mod gltf_check;
-mod gltf_data;
 pub mod gpu;
 pub mod headless;
-pub mod limits;
-pub mod math;
-pub mod mesh;
-pub mod obj;
-mod obj_check;
 pub mod output;
 pub mod pipeline;
 pub mod project;
-pub mod refs;
 pub mod render;
-pub mod scene;
-pub mod shapes;
 pub mod texture;
 pub mod tonemap;
 pub mod uniforms;
@@ -58,15 +48,17 @@ pub use camera::{Camera, OrbitCamera};
 pub use error::RenderError;
 pub use gpu::{list_adapters, AdapterChoice, AdapterSummary, Gpu, GpuOptions};
 pub use headless::prepare_headless_env;
-pub use limits::{Limit, MeshLimits};
-pub use mesh::{Material, Mesh, Scene, TextureImage};
 pub use output::output_kind_for;
 pub use pipeline::{Shading, SHADER_SOURCE};
-pub use refs::Refusal;
 pub use render::{
     GpuScene, ImageData, Lighting, OutputKind, RenderSettings, RenderedImage, Renderer, Target,
 };
-pub use scene::{load_scene, load_scene_with, Shape};
+pub use sh9_mesh::Refusal;
+pub use sh9_mesh::{
+    gltf, limits, math, mesh, obj, refs, scene, shapes, Limit, MeshError, MeshLimits,
+};
+pub use sh9_mesh::{load_scene, load_scene_with, Shape};
+pub use sh9_mesh::{Material, Mesh, Scene, TextureImage};
 pub use tonemap::ToneMap;
 /// The wgpu this crate is built on (for `GpuOptions::backends`).
 pub use wgpu;

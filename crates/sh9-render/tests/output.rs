@@ -133,7 +133,10 @@ fn bad_sizes_and_exposures_are_errors() {
     assert!(matches!(r.render(&scene, &s), Err(RenderError::Invalid(_))));
     // An empty scene cannot be uploaded.
     let empty = Scene::single(Mesh::default(), Material::default());
-    assert!(matches!(r.upload(&empty), Err(RenderError::EmptyScene(_))));
+    assert!(matches!(
+        r.upload(&empty),
+        Err(RenderError::Mesh(MeshError::EmptyScene(_)))
+    ));
 }
 
 #[test]

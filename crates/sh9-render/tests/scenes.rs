@@ -221,7 +221,7 @@ fn missing_texture_falls_back_to_base_colour_with_a_warning() {
     // A --texture that does not exist is an error, not a fallback: the user
     // asked for it by name.
     let e = load_scene(&obj, Some(&dir.join("nope.png"))).unwrap_err();
-    assert!(matches!(e, RenderError::Texture { .. }), "{e}");
+    assert!(matches!(e, MeshError::Texture { .. }), "{e}");
 }
 
 #[test]
@@ -230,7 +230,7 @@ fn malformed_obj_is_an_error() {
     let p = dir.join("bad.obj");
     std::fs::write(&p, "v 1 2 banana\nv 0 0 0\nv 1 0 0\nf 1 2 3\n").unwrap();
     let e = load_scene(&p, None).unwrap_err();
-    assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
+    assert!(matches!(e, MeshError::Scene { .. }), "{e:?}");
     assert!(e.to_string().contains("bad.obj"), "{e}");
     // Face indices beyond the vertices.
     std::fs::write(&p, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n").unwrap();
@@ -244,20 +244,14 @@ fn malformed_gltf_is_an_error() {
     let p = dir.join("bad.gltf");
     std::fs::write(&p, "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ { \"primitives\": [ { \"attributes\": { \"POSITION\": 7 } } ] } ] }").unwrap();
     let e = load_scene(&p, None).unwrap_err();
-    assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
+    assert!(matches!(e, MeshError::Scene { .. }), "{e:?}");
     std::fs::write(&p, "{ not json").unwrap();
-    assert!(matches!(
-        load_scene(&p, None),
-        Err(RenderError::Scene { .. })
-    ));
+    assert!(matches!(load_scene(&p, None), Err(MeshError::Scene { .. })));
     // A truncated GLB.
     let glb = std::fs::read(mesh_path("gltf/BoxTextured.glb")).unwrap();
     let t = dir.join("truncated.glb");
     std::fs::write(&t, &glb[..glb.len() / 2]).unwrap();
-    assert!(matches!(
-        load_scene(&t, None),
-        Err(RenderError::Scene { .. })
-    ));
+    assert!(matches!(load_scene(&t, None), Err(MeshError::Scene { .. })));
     // An unknown extension.
     assert!(load_scene(&dir.join("x.stl"), None).is_err());
 }
@@ -268,7 +262,7 @@ fn empty_mesh_is_an_error() {
     let p = dir.join("empty.obj");
     std::fs::write(&p, "# vertices but no faces\nv 0 0 0\nv 1 0 0\nv 0 1 0\n").unwrap();
     let e = load_scene(&p, None).unwrap_err();
-    assert!(matches!(e, RenderError::EmptyScene(_)), "{e:?}");
+    assert!(matches!(e, MeshError::EmptyScene(_)), "{e:?}");
     let g = dir.join("empty.gltf");
     std::fs::write(
         &g,
@@ -277,7 +271,7 @@ fn empty_mesh_is_an_error() {
     .unwrap();
     assert!(matches!(
         load_scene(&g, None),
-        Err(RenderError::EmptyScene(_))
+        Err(MeshError::EmptyScene(_))
     ));
 }
 

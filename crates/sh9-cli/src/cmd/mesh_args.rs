@@ -1,10 +1,11 @@
 //! The mesh-loading flags of `sh9 render` (limits and path policy) and the
 //! CLI's wording of the errors they govern. The limits themselves, their
-//! defaults and what they bound live in `sh9_render::limits`.
+//! defaults and what they bound live in `sh9_mesh::limits` (re-exported by
+//! `sh9_render`).
 
 use crate::error::CliError;
 use clap::Args;
-use sh9_render::{Limit, MeshLimits, RenderError};
+use sh9_render::{Limit, MeshError, MeshLimits};
 
 /// Flags that raise the limits a mesh file is held to.
 #[derive(Args, Debug, Clone)]
@@ -41,16 +42,16 @@ impl MeshArgs {
 }
 
 /// A mesh-loading error with the flag that lifts it, when one does.
-pub fn mesh_error(e: RenderError) -> CliError {
+pub fn mesh_error(e: MeshError) -> CliError {
     use sh9_render::Refusal;
     let hint = match &e {
-        RenderError::MeshLimit { limit, .. } => match limit {
+        MeshError::Limit { limit, .. } => match limit {
             Limit::Bytes => Some("raise it with --max-mesh-bytes"),
             Limit::Instances => Some("raise it with --max-instances"),
             Limit::Triangles => Some("raise it with --max-triangles"),
             _ => None,
         },
-        RenderError::MeshReference {
+        MeshError::Reference {
             refusal: Refusal::Absolute | Refusal::OutsideFolder,
             ..
         } => Some("pass --allow-outside-paths to read it"),

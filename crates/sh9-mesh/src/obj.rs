@@ -14,7 +14,7 @@
 //!   [`MeshLimits`] is an error.
 //! - Faces without normals get smooth, area-weighted normals.
 
-use crate::error::RenderError;
+use crate::error::MeshError;
 use crate::limits::{Budget, MeshLimits};
 use crate::math;
 use crate::mesh::{DrawItem, Material, Mesh, Scene, TextureImage, Vertex};
@@ -24,13 +24,13 @@ use std::collections::HashMap;
 use std::path::Path;
 
 /// Loads an OBJ file within the default [`MeshLimits`].
-pub fn load_obj(path: &Path) -> Result<Scene, RenderError> {
+pub fn load_obj(path: &Path) -> Result<Scene, MeshError> {
     load_obj_with(path, &MeshLimits::default())
 }
 
 /// Loads an OBJ file within `limits`; `mtllib` and `map_Kd` are read from
 /// the file's folder under the path policy of [`crate::refs`].
-pub fn load_obj_with(path: &Path, limits: &MeshLimits) -> Result<Scene, RenderError> {
+pub fn load_obj_with(path: &Path, limits: &MeshLimits) -> Result<Scene, MeshError> {
     let file = path.display().to_string();
     let mut budget = Budget::new(limits, &file);
     let bytes =
@@ -48,7 +48,7 @@ pub fn load_obj_bytes_with(
     base: Option<&Path>,
     file: &str,
     limits: &MeshLimits,
-) -> Result<Scene, RenderError> {
+) -> Result<Scene, MeshError> {
     let mut budget = Budget::new(limits, file);
     budget.take_bytes(bytes.len() as u64, "the file")?;
     load(bytes, base, budget)
@@ -61,7 +61,7 @@ fn load_mtl(
     folder: Option<&Path>,
     name: &Path,
     budget: &RefCell<&mut Budget>,
-    fatal: &RefCell<Option<RenderError>>,
+    fatal: &RefCell<Option<MeshError>>,
 ) -> tobj::MTLLoadResult {
     let Some(folder) = folder else {
         return Err(tobj::LoadError::OpenFileFailed);
@@ -69,7 +69,7 @@ fn load_mtl(
     let reference = name.to_string_lossy();
     match refs::read_reference(folder, &reference, &mut budget.borrow_mut()) {
         Ok(bytes) => tobj::load_mtl_buf(&mut std::io::Cursor::new(bytes)),
-        Err(RenderError::MeshReference {
+        Err(MeshError::Reference {
             refusal: refs::Refusal::Unreadable(_),
             ..
         }) => Err(tobj::LoadError::OpenFileFailed),
@@ -80,7 +80,7 @@ fn load_mtl(
     }
 }
 
-fn load(bytes: &[u8], folder: Option<&Path>, mut budget: Budget) -> Result<Scene, RenderError> {
+fn load(bytes: &[u8], folder: Option<&Path>, mut budget: Budget) -> Result<Scene, MeshError> {
     let file = budget.file.clone();
     let opts = tobj::LoadOptions {
         triangulate: true,
@@ -88,7 +88,7 @@ fn load(bytes: &[u8], folder: Option<&Path>, mut budget: Budget) -> Result<Scene
         ..Default::default()
     };
     crate::obj_check::check_indices(bytes)
-        .map_err(|e| RenderError::scene(&file, format!("malformed OBJ: {e}")))?;
+        .map_err(|e| MeshError::scene(&file, format!("malformed OBJ: {e}")))?;
     let fatal = RefCell::new(None);
     let parsed = {
         let cell = RefCell::new(&mut budget);
@@ -100,7 +100,7 @@ fn load(bytes: &[u8], folder: Option<&Path>, mut budget: Budget) -> Result<Scene
         return Err(e);
     }
     let (models, materials) =
-        parsed.map_err(|e| RenderError::scene(&file, format!("malformed OBJ: {e}")))?;
+        parsed.map_err(|e| MeshError::scene(&file, format!("malformed OBJ: {e}")))?;
     let mut scene = Scene::default();
     let dir = folder.unwrap_or(Path::new("."));
     let obj_materials = match materials {
@@ -201,7 +201,7 @@ fn load_texture(
     budget: &mut Budget,
     scene: &mut Scene,
     material: &str,
-) -> Result<Option<usize>, RenderError> {
+) -> Result<Option<usize>, MeshError> {
     let file = budget.file.clone();
     let warn = |scene: &mut Scene, e: &dyn std::fmt::Display| {
         scene.warnings.push(format!(
@@ -210,7 +210,7 @@ fn load_texture(
     };
     let bytes = match refs::read_reference(dir, name, budget) {
         Ok(b) => b,
-        Err(RenderError::MeshReference {
+        Err(MeshError::Reference {
             refusal: refs::Refusal::Unreadable(why),
             ..
         }) => {
@@ -225,7 +225,7 @@ fn load_texture(
             scene.textures.push(t);
             Ok(Some(scene.textures.len() - 1))
         }
-        Err(e @ RenderError::MeshLimit { .. }) => Err(e),
+        Err(e @ MeshError::Limit { .. }) => Err(e),
         Err(e) => {
             warn(scene, &e);
             Ok(None)

@@ -9,14 +9,14 @@
 //!   out (the canonical path must lie under the canonical folder), unless
 //!   [`MeshLimits::allow_outside_paths`](crate::MeshLimits) is set;
 //! - a read takes at most the bytes left in the load's budget, so an
-//!   endless or huge file is refused with [`RenderError::MeshLimit`] after
+//!   endless or huge file is refused with [`MeshError::Limit`] after
 //!   reading no more than the budget.
 //!
 //! Between the check and the open a file can still be swapped (a race the
 //! second check on the handle narrows but cannot close without unsafe
 //! code); the policy is about hostile files, not hostile local users.
 
-use crate::error::RenderError;
+use crate::error::MeshError;
 use crate::limits::Budget;
 use std::fmt;
 use std::io::Read;
@@ -53,6 +53,8 @@ impl fmt::Display for Refusal {
         }
     }
 }
+
+impl std::error::Error for Refusal {}
 
 /// What a file system entry is, when it is not a regular file.
 fn special_kind(meta: &std::fs::Metadata) -> Option<&'static str> {
@@ -185,14 +187,14 @@ pub(crate) fn read_file(
 #[derive(Debug)]
 pub(crate) enum ReadError {
     Refused(Refusal),
-    Limit(RenderError),
+    Limit(MeshError),
 }
 
 impl ReadError {
     /// As the error of mesh `file` naming `reference`.
-    pub fn into_error(self, file: &str, reference: &str) -> RenderError {
+    pub fn into_error(self, file: &str, reference: &str) -> MeshError {
         match self {
-            ReadError::Refused(refusal) => RenderError::MeshReference {
+            ReadError::Refused(refusal) => MeshError::Reference {
                 file: file.to_string(),
                 reference: reference.to_string(),
                 refusal,
@@ -202,9 +204,9 @@ impl ReadError {
     }
 
     /// As the error of reading the mesh `file` itself.
-    pub fn into_file_error(self, file: &str) -> RenderError {
+    pub fn into_file_error(self, file: &str) -> MeshError {
         match self {
-            ReadError::Refused(refusal) => RenderError::scene(file, refusal),
+            ReadError::Refused(refusal) => MeshError::scene(file, refusal),
             ReadError::Limit(e) => e,
         }
     }
@@ -216,11 +218,11 @@ pub(crate) fn read_reference(
     folder: &Path,
     reference: &str,
     budget: &mut Budget,
-) -> Result<Vec<u8>, RenderError> {
+) -> Result<Vec<u8>, MeshError> {
     let file = budget.file.clone();
     let path =
         resolve(folder, reference, budget.limits.allow_outside_paths).map_err(|refusal| {
-            RenderError::MeshReference {
+            MeshError::Reference {
                 file: file.clone(),
                 reference: reference.to_string(),
                 refusal,

@@ -2,14 +2,14 @@
 //! how many node instances they walk, how many triangles they draw, and
 //! which files a mesh may refer to. One [`MeshLimits`] goes to every loader
 //! ([`crate::obj`], [`crate::gltf`]); a file beyond a limit is refused with
-//! [`RenderError::MeshLimit`] before the allocation it would need.
+//! [`MeshError::Limit`] before the allocation it would need.
 //!
 //! The bound: a load holds at most `max_bytes` of file bytes, decoded
 //! textures and vertex/index data together, plus the scene's draw list
 //! (`max_instances` items of 136 bytes) and small per-object bookkeeping.
 //! With the defaults that is about 1.2 GiB.
 
-use crate::error::RenderError;
+use crate::error::MeshError;
 
 /// The limits of one mesh load. `Default` lets real assets through (the
 /// Stanford bunny, Sponza, a 16k base colour texture) and refuses the
@@ -105,24 +105,24 @@ impl Budget {
 
     /// Takes `n` bytes (`what` names the claim), or refuses before the
     /// caller allocates them.
-    pub fn take_bytes(&mut self, n: u64, what: &str) -> Result<(), RenderError> {
+    pub fn take_bytes(&mut self, n: u64, what: &str) -> Result<(), MeshError> {
         self.bytes = self.add(self.bytes, n, Limit::Bytes, what)?;
         Ok(())
     }
 
     /// Counts one more node instance.
-    pub fn take_instance(&mut self) -> Result<(), RenderError> {
+    pub fn take_instance(&mut self) -> Result<(), MeshError> {
         self.instances = self.add(self.instances, 1, Limit::Instances, "the node hierarchy")?;
         Ok(())
     }
 
     /// Counts `n` more drawn triangles.
-    pub fn take_triangles(&mut self, n: u64) -> Result<(), RenderError> {
+    pub fn take_triangles(&mut self, n: u64) -> Result<(), MeshError> {
         self.triangles = self.add(self.triangles, n, Limit::Triangles, "the scene")?;
         Ok(())
     }
 
-    fn add(&self, used: u64, n: u64, limit: Limit, what: &str) -> Result<u64, RenderError> {
+    fn add(&self, used: u64, n: u64, limit: Limit, what: &str) -> Result<u64, MeshError> {
         let max = match limit {
             Limit::Bytes => self.limits.max_bytes,
             Limit::Instances => self.limits.max_instances,
@@ -130,7 +130,7 @@ impl Budget {
         };
         match used.checked_add(n) {
             Some(total) if total <= max => Ok(total),
-            total => Err(RenderError::MeshLimit {
+            total => Err(MeshError::Limit {
                 file: self.file.clone(),
                 what: what.to_string(),
                 limit,

@@ -9,9 +9,9 @@
 //! as a value or as an error of one line, never a panic; a mesh input must
 //! finish (no FIFO or endless read is possible from bytes).
 
-use sh9_render::gltf::load_gltf_bytes_with;
-use sh9_render::obj::load_obj_bytes_with;
-use sh9_render::MeshLimits;
+use sh9_mesh::gltf::load_gltf_bytes_with;
+use sh9_mesh::obj::load_obj_bytes_with;
+use sh9_mesh::MeshLimits;
 use std::cell::Cell;
 use std::path::{Path, PathBuf};
 use std::sync::Once;

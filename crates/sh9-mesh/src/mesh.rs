@@ -1,8 +1,8 @@
 //! Scene data on the CPU: triangle meshes, materials, textures, draw items,
 //! bounds, smooth normals. Loaders ([`crate::obj`], [`crate::gltf`],
-//! [`crate::shapes`]) produce a [`Scene`]; [`crate::render`] uploads it.
+//! [`crate::shapes`]) produce a [`Scene`]; `sh9-render` uploads it.
 
-use crate::error::RenderError;
+use crate::error::MeshError;
 use crate::limits::{Budget, Limit, MeshLimits};
 use crate::math::{self, Mat4, Vec3};
 use crate::refs;
@@ -12,14 +12,18 @@ use std::collections::HashMap;
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Vertex {
+    /// Model-space position.
     pub position: [f32; 3],
+    /// Model-space unit normal (zero when the file has none: see [`Mesh::has_usable_normals`]).
     pub normal: [f32; 3],
+    /// Texture coordinate, v = 0 at the top row of the image.
     pub uv: [f32; 2],
 }
 
 /// An indexed triangle list.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
+    /// The vertices the indices refer to.
     pub vertices: Vec<Vertex>,
     /// Three per triangle, counter-clockwise seen from the front.
     pub indices: Vec<u32>,
@@ -28,22 +32,20 @@ pub struct Mesh {
 }
 
 impl Mesh {
+    /// Triangles in the index list.
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
 
     /// Checks indices and finiteness; what a loader calls before handing
     /// the mesh over.
-    pub fn validate(&self, what: &str) -> Result<(), RenderError> {
+    pub fn validate(&self, what: &str) -> Result<(), MeshError> {
         if !self.indices.len().is_multiple_of(3) {
-            return Err(RenderError::scene(
-                what,
-                "index count is not a multiple of 3",
-            ));
+            return Err(MeshError::scene(what, "index count is not a multiple of 3"));
         }
         let n = self.vertices.len() as u64;
         if let Some(bad) = self.indices.iter().find(|&&i| u64::from(i) >= n) {
-            return Err(RenderError::scene(
+            return Err(MeshError::scene(
                 what,
                 format!("index {bad} out of range ({n} vertices)"),
             ));
@@ -55,7 +57,7 @@ impl Mesh {
                 .chain(&v.uv)
                 .any(|c| !c.is_finite())
         }) {
-            return Err(RenderError::scene(what, "non-finite vertex data"));
+            return Err(MeshError::scene(what, "non-finite vertex data"));
         }
         Ok(())
     }
@@ -109,8 +111,11 @@ impl Mesh {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Wrap {
     #[default]
+    /// Wrap around (glTF `REPEAT`, the default).
     Repeat,
+    /// Wrap around, every other repeat mirrored (glTF `MIRRORED_REPEAT`).
     MirroredRepeat,
+    /// Clamp to the edge texel (glTF `CLAMP_TO_EDGE`).
     ClampToEdge,
 }
 
@@ -118,10 +123,15 @@ pub enum Wrap {
 /// v = 0 is row 0, as in glTF and WebGPU).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TextureImage {
+    /// Width in pixels.
     pub width: u32,
+    /// Height in pixels.
     pub height: u32,
+    /// `width * height` RGBA pixels, 4 bytes each, row 0 first.
     pub rgba8: Vec<u8>,
+    /// Wrap mode along u.
     pub wrap_u: Wrap,
+    /// Wrap mode along v.
     pub wrap_v: Wrap,
     /// Where it came from, for messages.
     pub name: String,
@@ -130,7 +140,7 @@ pub struct TextureImage {
 impl TextureImage {
     /// Decodes a PNG/JPEG file (a regular file, within the default
     /// [`MeshLimits::max_bytes`]).
-    pub fn load(path: &std::path::Path) -> Result<TextureImage, RenderError> {
+    pub fn load(path: &std::path::Path) -> Result<TextureImage, MeshError> {
         Self::load_limited(path, &MeshLimits::default())
     }
 
@@ -140,11 +150,11 @@ impl TextureImage {
     pub fn load_limited(
         path: &std::path::Path,
         limits: &MeshLimits,
-    ) -> Result<TextureImage, RenderError> {
+    ) -> Result<TextureImage, MeshError> {
         let name = path.display().to_string();
         let mut budget = Budget::new(limits, &name);
         let bytes = refs::read_file(path, "the texture", &mut budget).map_err(|e| match e {
-            refs::ReadError::Refused(r) => RenderError::Texture {
+            refs::ReadError::Refused(r) => MeshError::Texture {
                 file: name.clone(),
                 reason: r.to_string(),
             },
@@ -154,7 +164,7 @@ impl TextureImage {
     }
 
     /// Decodes PNG/JPEG bytes (within the default [`MeshLimits::max_bytes`]).
-    pub fn decode(bytes: &[u8], name: &str) -> Result<TextureImage, RenderError> {
+    pub fn decode(bytes: &[u8], name: &str) -> Result<TextureImage, MeshError> {
         Self::decode_limited(bytes, name, MeshLimits::DEFAULT_MAX_BYTES)
     }
 
@@ -164,8 +174,8 @@ impl TextureImage {
         bytes: &[u8],
         name: &str,
         max_bytes: u64,
-    ) -> Result<TextureImage, RenderError> {
-        let fail = |reason: String| RenderError::Texture {
+    ) -> Result<TextureImage, MeshError> {
+        let fail = |reason: String| MeshError::Texture {
             file: name.to_string(),
             reason,
         };
@@ -179,7 +189,7 @@ impl TextureImage {
             .map_err(|e| fail(e.to_string()))?;
         let needed = u64::from(w) * u64::from(h) * 4;
         if needed > max_bytes {
-            return Err(RenderError::MeshLimit {
+            return Err(MeshError::Limit {
                 file: name.to_string(),
                 what: format!("a {w}x{h} texture"),
                 limit: Limit::Bytes,
@@ -214,6 +224,7 @@ impl TextureImage {
 /// sRGB-decoded to linear, white when absent).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Material {
+    /// The material's name in the file (for messages).
     pub name: String,
     /// Linear RGBA (alpha is carried but the renderer draws opaque).
     pub base_color: [f32; 4],
@@ -234,6 +245,7 @@ impl Default for Material {
 /// One mesh drawn with one world-from-model transform.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DrawItem {
+    /// Index into [`Scene::meshes`].
     pub mesh: usize,
     /// Row-major world-from-model matrix.
     pub transform: Mat4,
@@ -242,11 +254,14 @@ pub struct DrawItem {
 /// Axis-aligned bounds in world space.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Bounds {
+    /// Smallest x, y, z.
     pub min: Vec3,
+    /// Largest x, y, z.
     pub max: Vec3,
 }
 
 impl Bounds {
+    /// The centre of the box.
     pub fn center(&self) -> Vec3 {
         math::scale(math::add(self.min, self.max), 0.5)
     }
@@ -260,9 +275,13 @@ impl Bounds {
 /// Everything to draw.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scene {
+    /// Triangle meshes, each with one material.
     pub meshes: Vec<Mesh>,
+    /// Materials the meshes refer to.
     pub materials: Vec<Material>,
+    /// Decoded textures the materials refer to.
     pub textures: Vec<TextureImage>,
+    /// What is drawn: each a mesh and its world transform.
     pub draws: Vec<DrawItem>,
     /// Non-fatal problems met while loading (missing textures, ...).
     pub warnings: Vec<String>,
@@ -285,6 +304,7 @@ impl Scene {
         }
     }
 
+    /// Triangles drawn: each draw's mesh counted once per draw.
     pub fn triangle_count(&self) -> usize {
         self.draws
             .iter()
@@ -331,11 +351,11 @@ impl Scene {
 
     /// Checks that there is something to draw and that every reference is
     /// in range. Called by the loaders and by the renderer.
-    pub fn validate(&self, what: &str) -> Result<(), RenderError> {
+    pub fn validate(&self, what: &str) -> Result<(), MeshError> {
         for (i, m) in self.meshes.iter().enumerate() {
             m.validate(&format!("{what} (mesh {i})"))?;
             if m.material >= self.materials.len() {
-                return Err(RenderError::scene(
+                return Err(MeshError::scene(
                     what,
                     format!("mesh {i} has no material {}", m.material),
                 ));
@@ -344,7 +364,7 @@ impl Scene {
         for m in &self.materials {
             if let Some(t) = m.texture {
                 if t >= self.textures.len() {
-                    return Err(RenderError::scene(
+                    return Err(MeshError::scene(
                         what,
                         format!("material '{}' has no texture {t}", m.name),
                     ));
@@ -353,19 +373,17 @@ impl Scene {
         }
         for d in &self.draws {
             if d.mesh >= self.meshes.len() {
-                return Err(RenderError::scene(
+                return Err(MeshError::scene(
                     what,
                     format!("draw of missing mesh {}", d.mesh),
                 ));
             }
             if d.transform.iter().flatten().any(|v| !v.is_finite()) {
-                return Err(RenderError::scene(what, "non-finite node transform"));
+                return Err(MeshError::scene(what, "non-finite node transform"));
             }
         }
         if self.triangle_count() == 0 {
-            return Err(RenderError::EmptyScene(format!(
-                "{what} holds no triangles"
-            )));
+            return Err(MeshError::EmptyScene(format!("{what} holds no triangles")));
         }
         Ok(())
     }
@@ -408,7 +426,7 @@ mod tests {
     #[test]
     fn empty_scene_is_an_error() {
         let s = Scene::single(Mesh::default(), Material::default());
-        assert!(matches!(s.validate("x"), Err(RenderError::EmptyScene(_))));
+        assert!(matches!(s.validate("x"), Err(MeshError::EmptyScene(_))));
         assert!(s.bounds().is_none());
     }
 
@@ -416,6 +434,6 @@ mod tests {
     fn bad_index_is_an_error() {
         let mut m = quad();
         m.indices[0] = 99;
-        assert!(matches!(m.validate("x"), Err(RenderError::Scene { .. })));
+        assert!(matches!(m.validate("x"), Err(MeshError::Scene { .. })));
     }
 }

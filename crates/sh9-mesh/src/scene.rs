@@ -1,6 +1,6 @@
 //! Loading a scene file by its extension, plus the built-in shapes.
 
-use crate::error::RenderError;
+use crate::error::MeshError;
 use crate::limits::MeshLimits;
 use crate::mesh::{Scene, TextureImage};
 use crate::shapes;
@@ -16,6 +16,7 @@ pub enum Shape {
 }
 
 impl Shape {
+    /// The shape named `s` (`sphere`, `spheres`; any case), if any.
     pub fn from_name(s: &str) -> Option<Shape> {
         match s.to_ascii_lowercase().as_str() {
             "sphere" => Some(Shape::Sphere),
@@ -24,6 +25,7 @@ impl Shape {
         }
     }
 
+    /// The shape's scene, ready to draw.
     pub fn scene(self) -> Scene {
         match self {
             Shape::Sphere => {
@@ -37,7 +39,7 @@ impl Shape {
 /// Loads `.obj`, `.gltf` or `.glb` within the default [`MeshLimits`].
 /// `texture` (if given) is bound to every material without a texture of its
 /// own (e.g. an OBJ without MTL).
-pub fn load_scene(path: &Path, texture: Option<&Path>) -> Result<Scene, RenderError> {
+pub fn load_scene(path: &Path, texture: Option<&Path>) -> Result<Scene, MeshError> {
     load_scene_with(path, texture, &MeshLimits::default())
 }
 
@@ -47,7 +49,7 @@ pub fn load_scene_with(
     path: &Path,
     texture: Option<&Path>,
     limits: &MeshLimits,
-) -> Result<Scene, RenderError> {
+) -> Result<Scene, MeshError> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -57,7 +59,7 @@ pub fn load_scene_with(
         "obj" => crate::obj::load_obj_with(path, limits)?,
         "gltf" | "glb" => crate::gltf::load_gltf_with(path, limits)?,
         _ => {
-            return Err(RenderError::scene(
+            return Err(MeshError::scene(
                 path.display(),
                 "unknown mesh format: use .obj, .gltf or .glb",
             ))

@@ -3,10 +3,14 @@
 //! [`sh9::Mat4`]; [`to_wgsl_cols`] converts to the column-major layout WGSL
 //! expects.
 
+/// A 4x4 matrix, row-major: `m[row][col]`.
 pub type Mat4 = [[f64; 4]; 4];
+/// A 3x3 matrix, row-major: `m[row][col]`.
 pub type Mat3 = [[f64; 3]; 3];
+/// A point or direction.
 pub type Vec3 = [f64; 3];
 
+/// The 4x4 identity.
 pub const IDENTITY4: Mat4 = [
     [1.0, 0.0, 0.0, 0.0],
     [0.0, 1.0, 0.0, 0.0],
@@ -14,8 +18,10 @@ pub const IDENTITY4: Mat4 = [
     [0.0, 0.0, 0.0, 1.0],
 ];
 
+/// The 3x3 identity.
 pub const IDENTITY3: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
+/// The product `a b`.
 pub fn mul4(a: &Mat4, b: &Mat4) -> Mat4 {
     let mut r = [[0.0; 4]; 4];
     for (i, row) in r.iter_mut().enumerate() {
@@ -26,6 +32,7 @@ pub fn mul4(a: &Mat4, b: &Mat4) -> Mat4 {
     r
 }
 
+/// The product `a b`.
 pub fn mul3(a: &Mat3, b: &Mat3) -> Mat3 {
     let mut r = [[0.0; 3]; 3];
     for (i, row) in r.iter_mut().enumerate() {
@@ -36,10 +43,12 @@ pub fn mul3(a: &Mat3, b: &Mat3) -> Mat3 {
     r
 }
 
+/// The transpose.
 pub fn transpose3(m: &Mat3) -> Mat3 {
     std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]))
 }
 
+/// The product `M v`.
 pub fn mul3_vec(m: &Mat3, v: Vec3) -> Vec3 {
     std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
 }
@@ -49,10 +58,12 @@ pub fn transform_point(m: &Mat4, p: Vec3) -> Vec3 {
     std::array::from_fn(|i| m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3])
 }
 
+/// The upper-left 3x3 block (the linear part of an affine transform).
 pub fn upper3(m: &Mat4) -> Mat3 {
     std::array::from_fn(|i| std::array::from_fn(|j| m[i][j]))
 }
 
+/// The determinant.
 pub fn det3(m: &Mat3) -> f64 {
     m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
         - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
@@ -91,22 +102,27 @@ pub fn normal_matrix(model: &Mat4) -> Mat4 {
     r
 }
 
+/// `a - b`.
 pub fn sub(a: Vec3, b: Vec3) -> Vec3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
+/// `a + b`.
 pub fn add(a: Vec3, b: Vec3) -> Vec3 {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
+/// `s a`.
 pub fn scale(a: Vec3, s: f64) -> Vec3 {
     [a[0] * s, a[1] * s, a[2] * s]
 }
 
+/// The dot product.
 pub fn dot(a: Vec3, b: Vec3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+/// The cross product `a x b` (right-handed).
 pub fn cross(a: Vec3, b: Vec3) -> Vec3 {
     [
         a[1] * b[2] - a[2] * b[1],
@@ -115,6 +131,7 @@ pub fn cross(a: Vec3, b: Vec3) -> Vec3 {
     ]
 }
 
+/// The Euclidean length.
 pub fn length(a: Vec3) -> f64 {
     dot(a, a).sqrt()
 }

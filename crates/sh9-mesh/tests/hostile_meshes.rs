@@ -6,8 +6,8 @@
 mod common;
 
 use common::*;
-use sh9_render::gltf::load_gltf_bytes_with;
-use sh9_render::*;
+use sh9_mesh::gltf::load_gltf_bytes_with;
+use sh9_mesh::*;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
 use std::time::Duration;
@@ -41,7 +41,7 @@ fn gltf(buffer_uri: &str, nodes: &str, roots: &str, extra: &str) -> String {
 }
 
 /// The error of loading `text` as `name` in a fresh folder, with `limits`.
-fn load_err(dir: &Path, name: &str, text: &str, limits: &MeshLimits) -> (RenderError, String) {
+fn load_err(dir: &Path, name: &str, text: &str, limits: &MeshLimits) -> (MeshError, String) {
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();
     let e = load_scene_with(&p, None, limits).expect_err("a hostile mesh loaded");
@@ -93,7 +93,7 @@ fn gltf_nodes_listing_the_next_four_times_over_20_levels_stop_at_the_instance_li
     assert!(
         matches!(
             e,
-            RenderError::MeshLimit {
+            MeshError::Limit {
                 limit: Limit::Instances,
                 max: MeshLimits::DEFAULT_MAX_INSTANCES,
                 ..
@@ -128,7 +128,7 @@ fn gltf_fan_out_within_the_limits_draws_every_instance() {
     assert!(
         matches!(
             e,
-            RenderError::MeshLimit {
+            MeshError::Limit {
                 limit: Limit::Triangles,
                 max: 1000,
                 ..
@@ -148,7 +148,7 @@ fn gltf_node_cycle_is_an_error() {
         "",
     );
     let (e, msg) = load_err(&dir, "cycle.gltf", &text, &MeshLimits::default());
-    assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
+    assert!(matches!(e, MeshError::Scene { .. }), "{e:?}");
     assert!(
         msg.contains("own ancestor") || msg.contains("cycle"),
         "{msg}"
@@ -172,7 +172,7 @@ fn gltf_buffer_view_of_length_2_pow_53_is_an_error_not_a_panic() {
 "textures":[{"source":0}],"images":[{"bufferView":1,"mimeType":"image/png"}]"#,
         );
     let (e, msg) = load_err(&dir, "view.gltf", &text, &MeshLimits::default());
-    assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
+    assert!(matches!(e, MeshError::Scene { .. }), "{e:?}");
     assert!(
         msg.contains(
             "buffer view 1 ends at byte 9007199254740992, past the end of buffer 0 (36 bytes)"
@@ -191,7 +191,7 @@ fn gltf_indices_pointing_at_a_float_accessor_is_an_error_not_a_panic() {
         )
         .replace(r#"{"POSITION":0}"#, r#"{"POSITION":0},"indices":1"#);
     let (e, msg) = load_err(&dir, "float_indices.gltf", &text, &MeshLimits::default());
-    assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
+    assert!(matches!(e, MeshError::Scene { .. }), "{e:?}");
     assert!(
         msg.contains(
             "indices are accessor 1 of FLOAT SCALAR; indices must be unsigned integer scalars"
@@ -234,7 +234,7 @@ fn gltf_buffer_uri_dev_zero_is_refused_not_read() {
     let text = gltf("/dev/zero", r#"{"mesh":0}"#, "0", "");
     let (e, msg) = load_err(&dir, "zero.gltf", &text, &MeshLimits::default());
     assert!(
-        matches!(&e, RenderError::MeshReference { refusal: Refusal::Absolute, reference, .. } if reference == "/dev/zero"),
+        matches!(&e, MeshError::Reference { refusal: Refusal::Absolute, reference, .. } if reference == "/dev/zero"),
         "{e:?}"
     );
     assert!(
@@ -250,7 +250,7 @@ fn gltf_buffer_uri_dev_zero_is_refused_not_read() {
     assert!(
         matches!(
             e,
-            RenderError::MeshReference {
+            MeshError::Reference {
                 refusal: Refusal::NotRegularFile("a character device"),
                 ..
             }
@@ -274,7 +274,7 @@ fn gltf_buffer_in_a_fifo_is_refused_without_blocking() {
     assert!(
         matches!(
             e,
-            RenderError::MeshReference {
+            MeshError::Reference {
                 refusal: Refusal::NotRegularFile("a FIFO"),
                 ..
             }
@@ -313,7 +313,7 @@ fn gltf_texture_uri_dev_zero_and_fifo_are_refused() {
     assert!(
         matches!(
             e,
-            RenderError::MeshReference {
+            MeshError::Reference {
                 refusal: Refusal::Absolute,
                 ..
             }
@@ -326,7 +326,7 @@ fn gltf_texture_uri_dev_zero_and_fifo_are_refused() {
     assert!(
         matches!(
             e,
-            RenderError::MeshReference {
+            MeshError::Reference {
                 refusal: Refusal::NotRegularFile("a FIFO"),
                 ..
             }
@@ -348,7 +348,7 @@ fn gltf_buffer_outside_the_folder_is_refused_unless_allowed() {
         assert!(
             matches!(
                 e,
-                RenderError::MeshReference {
+                MeshError::Reference {
                     refusal: Refusal::OutsideFolder,
                     ..
                 }
@@ -365,7 +365,7 @@ fn gltf_buffer_outside_the_folder_is_refused_unless_allowed() {
     assert!(
         matches!(
             e,
-            RenderError::MeshReference {
+            MeshError::Reference {
                 refusal: Refusal::OutsideFolder,
                 ..
             }
@@ -399,7 +399,7 @@ fn gltf_buffer_beyond_the_byte_budget_is_refused_before_reading() {
     assert!(
         matches!(
             e,
-            RenderError::MeshLimit {
+            MeshError::Limit {
                 limit: Limit::Bytes,
                 ..
             }
@@ -418,7 +418,7 @@ fn obj_mtllib_dev_zero_is_refused_not_read() {
     assert!(
         matches!(
             e,
-            RenderError::MeshReference {
+            MeshError::Reference {
                 refusal: Refusal::Absolute,
                 ..
             }
@@ -434,7 +434,7 @@ fn obj_mtllib_dev_zero_is_refused_not_read() {
     assert!(
         matches!(
             e,
-            RenderError::MeshReference {
+            MeshError::Reference {
                 refusal: Refusal::NotRegularFile("a character device"),
                 ..
             }
@@ -455,7 +455,7 @@ fn obj_mtllib_and_map_kd_in_fifos_are_refused_without_blocking() {
     assert!(
         matches!(
             e,
-            RenderError::MeshReference {
+            MeshError::Reference {
                 refusal: Refusal::NotRegularFile("a FIFO"),
                 ..
             }
@@ -471,7 +471,7 @@ fn obj_mtllib_and_map_kd_in_fifos_are_refused_without_blocking() {
     assert!(
         matches!(
             e,
-            RenderError::MeshReference {
+            MeshError::Reference {
                 refusal: Refusal::NotRegularFile("a FIFO"),
                 ..
             }
@@ -518,7 +518,7 @@ fn texture_flag_dev_zero_is_refused() {
         load_scene(&obj, Some(Path::new("/dev/zero"))).unwrap_err()
     });
     assert!(
-        matches!(&e, RenderError::Texture { reason, .. } if reason.contains("a character device")),
+        matches!(&e, MeshError::Texture { reason, .. } if reason.contains("a character device")),
         "{e:?}"
     );
 }
@@ -535,7 +535,7 @@ fn obj_triangles_beyond_the_limit_are_refused() {
     assert!(
         matches!(
             e,
-            RenderError::MeshLimit {
+            MeshError::Limit {
                 limit: Limit::Triangles,
                 needed: 2,
                 max: 1,
@@ -558,7 +558,7 @@ fn obj_relative_index_before_the_first_normal_is_an_error() {
     let dir = out_dir("hostile_obj_relative_index");
     let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/-11 2/1/1 3/1/1\n";
     let (e, msg) = load_err(&dir, "rel.obj", text, &MeshLimits::default());
-    assert!(matches!(e, RenderError::Scene { .. }), "{e:?}");
+    assert!(matches!(e, MeshError::Scene { .. }), "{e:?}");
     assert!(
         msg.contains("line 6: normal index -11 out of range (1 defined before it)"),
         "{msg}"

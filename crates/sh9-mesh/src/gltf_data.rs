@@ -4,7 +4,7 @@
 //! within the load's byte budget); the `gltf` crate's own importer, which
 //! reads any path it is given to the end, is not used.
 
-use crate::error::RenderError;
+use crate::error::MeshError;
 use crate::limits::Budget;
 use crate::refs::{self, Refusal};
 use gltf::json::Root;
@@ -36,12 +36,12 @@ fn uri_bytes(
     folder: Folder,
     budget: &mut Budget,
     what: &str,
-) -> Result<Vec<u8>, RenderError> {
+) -> Result<Vec<u8>, MeshError> {
     let file = budget.file.clone();
     if uri.starts_with("data:") {
-        return data_uri(uri, budget, what).map_err(|r| RenderError::scene(&file, r));
+        return data_uri(uri, budget, what).map_err(|r| MeshError::scene(&file, r));
     }
-    let refused = |refusal| RenderError::MeshReference {
+    let refused = |refusal| MeshError::Reference {
         file: file.clone(),
         reference: uri.to_string(),
         refusal,
@@ -53,7 +53,7 @@ fn uri_bytes(
     }
     let name = refs::percent_decode(uri).map_err(refused)?;
     let Some(folder) = folder else {
-        return Err(RenderError::scene(
+        return Err(MeshError::scene(
             &file,
             format!("{what} is the external file '{uri}', but the glTF was given as bytes without a folder"),
         ));
@@ -67,7 +67,7 @@ pub(crate) fn load_buffers(
     mut blob: Option<Vec<u8>>,
     folder: Folder,
     budget: &mut Budget,
-) -> Result<Vec<Vec<u8>>, RenderError> {
+) -> Result<Vec<Vec<u8>>, MeshError> {
     let file = budget.file.clone();
     let mut out = Vec::with_capacity(root.buffers.len());
     for (i, b) in root.buffers.iter().enumerate() {
@@ -75,13 +75,13 @@ pub(crate) fn load_buffers(
         let mut data = match (&b.uri, i) {
             (Some(uri), _) => uri_bytes(uri, folder, budget, &what)?,
             (None, 0) => blob.take().ok_or_else(|| {
-                RenderError::scene(
+                MeshError::scene(
                     &file,
                     "buffer 0 has no uri and there is no GLB binary chunk",
                 )
             })?,
             (None, _) => {
-                return Err(RenderError::scene(
+                return Err(MeshError::scene(
                     &file,
                     format!("{what} has no uri (only the first buffer may be the GLB chunk)"),
                 ))
@@ -89,7 +89,7 @@ pub(crate) fn load_buffers(
         };
         let want = b.byte_length.0;
         if (data.len() as u64) < want {
-            return Err(RenderError::scene(
+            return Err(MeshError::scene(
                 &file,
                 format!(
                     "{what} holds {} bytes, fewer than its byteLength {want}",
@@ -111,7 +111,7 @@ pub(crate) fn image_bytes(
     buffers: &[Vec<u8>],
     folder: Folder,
     budget: &mut Budget,
-) -> Result<Result<Vec<u8>, String>, RenderError> {
+) -> Result<Result<Vec<u8>, String>, MeshError> {
     match image.source() {
         gltf::image::Source::View { view, .. } => {
             // In range: gltf_check checked the view against its buffer and
@@ -127,13 +127,11 @@ pub(crate) fn image_bytes(
             let what = format!("image {}", image.index());
             match uri_bytes(uri, folder, budget, &what) {
                 Ok(b) => Ok(Ok(b)),
-                Err(RenderError::MeshReference {
+                Err(MeshError::Reference {
                     refusal: Refusal::Unreadable(why),
                     ..
                 }) => Ok(Err(why)),
-                Err(e @ (RenderError::MeshReference { .. } | RenderError::MeshLimit { .. })) => {
-                    Err(e)
-                }
+                Err(e @ (MeshError::Reference { .. } | MeshError::Limit { .. })) => Err(e),
                 Err(e) => Ok(Err(e.to_string())),
             }
         }

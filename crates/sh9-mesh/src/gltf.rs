@@ -19,7 +19,7 @@
 //! the material falls back to its `baseColorFactor`. Non-triangle
 //! primitives (points, lines, strips) are skipped with a warning.
 
-use crate::error::RenderError;
+use crate::error::MeshError;
 use crate::gltf_data::{self, Folder};
 use crate::limits::{Budget, MeshLimits};
 use crate::math::{self, Mat4};
@@ -29,14 +29,14 @@ use std::collections::HashMap;
 use std::path::Path;
 
 /// Loads a `.gltf` or `.glb` file within the default [`MeshLimits`].
-pub fn load_gltf(path: &Path) -> Result<Scene, RenderError> {
+pub fn load_gltf(path: &Path) -> Result<Scene, MeshError> {
     load_gltf_with(path, &MeshLimits::default())
 }
 
 /// Loads a `.gltf` or `.glb` file within `limits`; external buffers and
 /// images are read from the file's folder under the path policy of
 /// [`crate::refs`].
-pub fn load_gltf_with(path: &Path, limits: &MeshLimits) -> Result<Scene, RenderError> {
+pub fn load_gltf_with(path: &Path, limits: &MeshLimits) -> Result<Scene, MeshError> {
     let file = path.display().to_string();
     let mut budget = Budget::new(limits, &file);
     let bytes =
@@ -47,11 +47,7 @@ pub fn load_gltf_with(path: &Path, limits: &MeshLimits) -> Result<Scene, RenderE
 
 /// Loads from bytes within the default [`MeshLimits`]; external URIs are
 /// resolved against `base` (none: only embedded data works).
-pub fn load_gltf_bytes(
-    bytes: &[u8],
-    base: Option<&Path>,
-    file: &str,
-) -> Result<Scene, RenderError> {
+pub fn load_gltf_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<Scene, MeshError> {
     load_gltf_bytes_with(bytes, base, file, &MeshLimits::default())
 }
 
@@ -62,16 +58,16 @@ pub fn load_gltf_bytes_with(
     base: Option<&Path>,
     file: &str,
     limits: &MeshLimits,
-) -> Result<Scene, RenderError> {
+) -> Result<Scene, MeshError> {
     let mut budget = Budget::new(limits, file);
     budget.take_bytes(bytes.len() as u64, "the file")?;
     load(bytes, base, &mut budget)
 }
 
-fn load(bytes: &[u8], folder: Folder, budget: &mut Budget) -> Result<Scene, RenderError> {
+fn load(bytes: &[u8], folder: Folder, budget: &mut Budget) -> Result<Scene, MeshError> {
     let file = budget.file.clone();
     let (document, blob) =
-        parse(bytes).map_err(|e| RenderError::scene(&file, format!("malformed glTF: {e}")))?;
+        parse(bytes).map_err(|e| MeshError::scene(&file, format!("malformed glTF: {e}")))?;
     let buffers = gltf_data::load_buffers(document.as_json(), blob, folder, budget)?;
     let mut loader = Loader {
         file: &file,
@@ -89,10 +85,10 @@ fn load(bytes: &[u8], folder: Folder, budget: &mut Budget) -> Result<Scene, Rend
     // error, not an abort.
     let walked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         loader.walk(&document)?;
-        Ok::<_, RenderError>(loader.scene)
+        Ok::<_, MeshError>(loader.scene)
     }));
     let scene = walked.unwrap_or_else(|_| {
-        Err(RenderError::scene(
+        Err(MeshError::scene(
             &file,
             "glTF data the reader could not use",
         ))
@@ -176,7 +172,7 @@ impl Loader<'_> {
     /// counted against [`MeshLimits::max_instances`] so that a small file
     /// listing the next node four times over twenty levels (4^20
     /// instances) ends at the limit.
-    fn walk(&mut self, document: &gltf::Document) -> Result<(), RenderError> {
+    fn walk(&mut self, document: &gltf::Document) -> Result<(), MeshError> {
         let nodes: Vec<gltf::Node> = document.nodes().collect();
         let children: Vec<Vec<usize>> = nodes
             .iter()
@@ -195,7 +191,7 @@ impl Loader<'_> {
                 };
                 top.next_child += 1;
                 if on_path[child] {
-                    return Err(RenderError::scene(
+                    return Err(MeshError::scene(
                         self.file,
                         format!("node {child} is its own ancestor (a cycle in the node hierarchy)"),
                     ));
@@ -210,7 +206,7 @@ impl Loader<'_> {
 
     /// One instance of `node` under `parent`: its draws, counted against
     /// the limits.
-    fn visit(&mut self, node: &gltf::Node, parent: &Mat4) -> Result<Frame, RenderError> {
+    fn visit(&mut self, node: &gltf::Node, parent: &Mat4) -> Result<Frame, MeshError> {
         self.budget.take_instance()?;
         // glTF matrices are column-major: m[col][row].
         let local = node.transform().matrix();
@@ -233,7 +229,7 @@ impl Loader<'_> {
         })
     }
 
-    fn mesh(&mut self, mesh: &gltf::Mesh) -> Result<Vec<usize>, RenderError> {
+    fn mesh(&mut self, mesh: &gltf::Mesh) -> Result<Vec<usize>, MeshError> {
         if let Some(ids) = self.meshes.get(&mesh.index()) {
             return Ok(ids.clone());
         }
@@ -301,7 +297,7 @@ impl Loader<'_> {
     /// claimed from the budget before the readers collect it. Accessors
     /// without a buffer view read as zeros, so their count alone could ask
     /// for any size.
-    fn claim_mesh_bytes(&mut self, prim: &gltf::Primitive, what: &str) -> Result<(), RenderError> {
+    fn claim_mesh_bytes(&mut self, prim: &gltf::Primitive, what: &str) -> Result<(), MeshError> {
         let vertices = prim
             .get(&gltf::Semantic::Positions)
             .map_or(0, |a| a.count() as u64);
@@ -315,7 +311,7 @@ impl Loader<'_> {
 
     /// Scene material for a glTF material, and the texture coordinate set
     /// its base colour texture reads.
-    fn material(&mut self, mat: &gltf::Material) -> Result<(usize, u32), RenderError> {
+    fn material(&mut self, mat: &gltf::Material) -> Result<(usize, u32), MeshError> {
         if let Some(&m) = self.materials.get(&mat.index()) {
             return Ok(m);
         }
@@ -355,7 +351,7 @@ impl Loader<'_> {
         image: gltf::Image,
         wrap_u: Wrap,
         wrap_v: Wrap,
-    ) -> Result<Option<usize>, RenderError> {
+    ) -> Result<Option<usize>, MeshError> {
         let key = (image.index(), wrap_u, wrap_v);
         if let Some(&t) = self.textures.get(&key) {
             return Ok(Some(t));
@@ -378,7 +374,7 @@ impl Loader<'_> {
         Ok(Some(id))
     }
 
-    fn decode_image(&mut self, image: &gltf::Image) -> Result<Option<TextureImage>, RenderError> {
+    fn decode_image(&mut self, image: &gltf::Image) -> Result<Option<TextureImage>, MeshError> {
         let name = match image.source() {
             gltf::image::Source::Uri { uri, .. } if !uri.starts_with("data:") => uri.to_string(),
             _ => format!("image {}", image.index()),
@@ -392,8 +388,8 @@ impl Loader<'_> {
         };
         match TextureImage::decode_limited(&bytes, &name, self.budget.bytes_left()) {
             Ok(t) => Ok(Some(t)),
-            Err(e @ RenderError::MeshLimit { .. }) => Err(e),
-            Err(RenderError::Texture { reason, .. }) => {
+            Err(e @ MeshError::Limit { .. }) => Err(e),
+            Err(MeshError::Texture { reason, .. }) => {
                 self.warn_texture(&name, &reason);
                 Ok(None)
             }

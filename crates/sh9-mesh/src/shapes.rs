@@ -4,8 +4,9 @@ use crate::math;
 use crate::mesh::{DrawItem, Material, Mesh, Scene, Vertex};
 use std::f64::consts::PI;
 
-/// Default tessellation of built-in spheres: longitude segments, latitude rings.
+/// Default tessellation of built-in spheres: longitude segments.
 pub const SPHERE_SEGMENTS: u32 = 128;
+/// Default tessellation of built-in spheres: latitude rings.
 pub const SPHERE_RINGS: u32 = 64;
 
 /// A UV sphere of `radius` at the origin with exact outward normals.
