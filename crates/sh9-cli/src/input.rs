@@ -103,6 +103,8 @@ pub struct EnvInput {
     /// What to call it in messages and outputs (the path, or
     /// `embedded:royal_esplanade_1k.hdr`).
     pub name: String,
+    /// The pixels; from [`project_streamed`] only the size (no data: the
+    /// rows went into the projection and were not kept).
     pub image: Image,
     pub layout: EnvLayout,
     pub warnings: Vec<String>,
@@ -126,7 +128,18 @@ pub fn embedded_name() -> String {
 /// Loads the map named by `path` (or the embedded default when `None` and
 /// no `--faces`) with `sh9_io::env::load_env`.
 pub fn load_env(path: Option<&Path>, args: &EnvArgs) -> Result<EnvInput> {
-    let source = match (&args.faces, path) {
+    let env = sh9_io::load_env(source(path, args)?, &args.load_options())?;
+    Ok(EnvInput {
+        name: env.name,
+        image: env.image,
+        layout: env.layout,
+        warnings: env.warnings.iter().map(warning_text).collect(),
+    })
+}
+
+/// The source FILE or `--faces` name (the embedded map for neither).
+fn source<'a>(path: Option<&'a Path>, args: &'a EnvArgs) -> Result<Source<'a>> {
+    Ok(match (&args.faces, path) {
         (Some(_), Some(p)) => {
             return Err(CliError::usage(format!(
                 "give either FILE ({}) or --faces, not both",
@@ -136,14 +149,48 @@ pub fn load_env(path: Option<&Path>, args: &EnvArgs) -> Result<EnvInput> {
         (Some(faces), None) => Source::Faces(faces),
         (None, Some(p)) => Source::Path(p),
         (None, None) => Source::Embedded,
-    };
-    let env = sh9_io::load_env(source, &args.load_options())?;
-    Ok(EnvInput {
-        name: env.name,
-        image: env.image,
-        layout: env.layout,
-        warnings: env.warnings.iter().map(warning_text).collect(),
     })
+}
+
+/// The projection of the map at `path` (or the embedded default), loaded
+/// by `sh9_io::env::stream_env`: a Radiance HDR file goes into the
+/// projection a block of rows at a time, so a 16k map needs a few blocks of
+/// memory instead of 1.5 GiB; other formats are loaded whole. Same policy,
+/// notes, errors and bits as `load_env` then `project_detailed`. The input
+/// returned holds the size but no pixels.
+pub fn project_streamed(
+    path: Option<&Path>,
+    args: &EnvArgs,
+) -> Result<(EnvInput, sh9::projection::Projection)> {
+    use sh9::projection::StreamProjector;
+    let source = source(path, args)?;
+    let mut proj: Option<StreamProjector> = None;
+    let mut fed = Ok(());
+    let env = sh9_io::env::stream_env(source, &args.load_options(), &mut |layout, y0, rows| {
+        let p = proj.get_or_insert_with(|| StreamProjector::new(layout.clone()));
+        if fed.is_ok() {
+            fed = p.feed(y0, rows);
+        }
+    })?;
+    let err = |e: sh9::Error| CliError::runtime(format!("{}: {e}", env.name));
+    fed.map_err(err)?;
+    let projection = match proj {
+        Some(p) => p.finish().map_err(err)?,
+        None => StreamProjector::new(env.layout.clone())
+            .finish()
+            .map_err(err)?,
+    };
+    let input = EnvInput {
+        name: env.name.clone(),
+        image: Image {
+            width: env.width,
+            height: env.height,
+            data: Vec::new(),
+        },
+        layout: env.layout.clone(),
+        warnings: env.warnings.iter().map(warning_text).collect(),
+    };
+    Ok((input, projection))
 }
 
 /// Refuses an output that is the same file as any input of the map (the

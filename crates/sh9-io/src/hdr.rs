@@ -28,7 +28,7 @@ use crate::validate::{check_dimensions, Limits};
 use crate::{Format, Image, IoError};
 
 /// Headers longer than this are treated as corrupt (real ones are < 1 KiB).
-const MAX_HEADER: usize = 64 * 1024;
+pub(crate) const MAX_HEADER: usize = 64 * 1024;
 
 /// Decodes a Radiance file. With `require_magic` false, the `#?` first line
 /// may be missing (used when only the extension says `.hdr`).
@@ -51,39 +51,51 @@ pub(crate) fn decode(
     if header.flip_x {
         img.flip_horizontal();
     }
-    if header.exposure != 1.0 {
-        if header.exposure.is_finite() && header.exposure > 0.0 {
-            apply_exposure(&mut img, header.exposure, file)?;
-            warnings.push(format!(
-                "{file}: pixels divided by the header's EXPOSURE={} to recover radiance",
-                header.exposure
-            ));
-        } else {
-            warnings.push(format!(
-                "{file}: ignored nonsensical EXPOSURE={} in the header",
-                header.exposure
-            ));
-        }
-    }
+    let bad = match exposure_scale(header.exposure) {
+        Some(scale) => scale_rows(&mut img.data, scale),
+        None => 0,
+    };
+    warnings.extend(exposure_note(file, header.exposure, bad)?);
     Ok((img, warnings))
 }
 
-/// Divides by the header's EXPOSURE (Radiance: the pixels were multiplied by
-/// it). RGBE pixels are always finite, so a non-finite result is the
-/// header's doing and is refused as such (not reported later as NaN pixels).
-fn apply_exposure(img: &mut Image, exposure: f64, file: &str) -> Result<(), IoError> {
-    let scale = (1.0 / exposure) as f32;
-    if scale.is_finite() {
-        img.scale(scale);
+/// The factor that divides out the header's EXPOSURE (Radiance: the pixels
+/// were multiplied by it), when there is one to apply.
+pub(crate) fn exposure_scale(exposure: f64) -> Option<f32> {
+    (exposure != 1.0 && exposure.is_finite() && exposure > 0.0).then_some((1.0 / exposure) as f32)
+}
+
+/// Multiplies RGB samples by `scale`; returns the pixels that came out
+/// non-finite (all of them when the factor itself is not finite). RGBE
+/// pixels are always finite, so a non-finite result is the header's doing.
+pub(crate) fn scale_rows(data: &mut [f32], scale: f32) -> usize {
+    if !scale.is_finite() {
+        return data.len() / 3;
     }
-    let bad = if scale.is_finite() {
-        img.data
-            .chunks_exact(3)
-            .filter(|p| p.iter().any(|v| !v.is_finite()))
-            .count()
-    } else {
-        img.pixel_count()
-    };
+    for v in data.iter_mut() {
+        *v *= scale;
+    }
+    data.chunks_exact(3)
+        .filter(|p| p.iter().any(|v| !v.is_finite()))
+        .count()
+}
+
+/// The note on the header's EXPOSURE once it was divided out of every
+/// pixel (`bad` of them non-finite: refused as the header's doing, not
+/// reported later as NaN pixels).
+pub(crate) fn exposure_note(
+    file: &str,
+    exposure: f64,
+    bad: usize,
+) -> Result<Option<String>, IoError> {
+    if exposure == 1.0 {
+        return Ok(None);
+    }
+    if !(exposure.is_finite() && exposure > 0.0) {
+        return Ok(Some(format!(
+            "{file}: ignored nonsensical EXPOSURE={exposure} in the header"
+        )));
+    }
     if bad > 0 {
         return Err(IoError::corrupt(
             file,
@@ -93,19 +105,26 @@ fn apply_exposure(img: &mut Image, exposure: f64, file: &str) -> Result<(), IoEr
             ),
         ));
     }
-    Ok(())
+    Ok(Some(format!(
+        "{file}: pixels divided by the header's EXPOSURE={exposure} to recover radiance"
+    )))
 }
 
-struct Header {
-    width: usize,
-    height: usize,
-    flip_x: bool,
-    flip_y: bool,
-    exposure: f64,
-    data_start: usize,
+/// The note on bytes after the last scanline.
+pub(crate) fn trailing_note(file: &str, bytes: u64) -> String {
+    format!("{file}: ignored {bytes} bytes after the last scanline")
 }
 
-fn parse_header(
+pub(crate) struct Header {
+    pub width: usize,
+    pub height: usize,
+    pub flip_x: bool,
+    pub flip_y: bool,
+    pub exposure: f64,
+    pub data_start: usize,
+}
+
+pub(crate) fn parse_header(
     bytes: &[u8],
     file: &str,
     require_magic: bool,
@@ -274,7 +293,7 @@ fn quote(s: &[u8]) -> String {
 }
 
 /// `2^(e - 136)` for each exponent byte, 0 for exponent 0.
-fn exponent_table() -> [f32; 256] {
+pub(crate) fn exponent_table() -> [f32; 256] {
     let mut t = [0.0f32; 256];
     for (e, v) in t.iter_mut().enumerate().skip(1) {
         *v = (2.0f64).powi(e as i32 - 136) as f32;
@@ -303,23 +322,10 @@ fn decode_pixels(
         p = read_scanline(data, p, &mut scan, w, y, h, file)?;
         let start = out.len();
         out.resize(start + 3 * w, 0.0);
-        let (r, rest) = scan.split_at(w);
-        let (g, rest) = rest.split_at(w);
-        let (b, e) = rest.split_at(w);
-        for ((((px, &r), &g), &b), &e) in
-            out[start..].chunks_exact_mut(3).zip(r).zip(g).zip(b).zip(e)
-        {
-            let f = table[e as usize];
-            px[0] = f32::from(r) * f;
-            px[1] = f32::from(g) * f;
-            px[2] = f32::from(b) * f;
-        }
+        rgbe_to_rgb(&scan, &table, &mut out[start..]);
     }
     if p < data.len() {
-        warnings.push(format!(
-            "{file}: ignored {} bytes after the last scanline",
-            data.len() - p
-        ));
+        warnings.push(trailing_note(file, (data.len() - p) as u64));
     }
     Ok(Image {
         width: w,
@@ -328,9 +334,24 @@ fn decode_pixels(
     })
 }
 
+/// A planar RGBE scanline (`R[0..w] G[w..2w] B[2w..3w] E[3w..4w]`) as
+/// interleaved RGB floats.
+pub(crate) fn rgbe_to_rgb(scan: &[u8], table: &[f32; 256], out: &mut [f32]) {
+    let w = scan.len() / 4;
+    let (r, rest) = scan.split_at(w);
+    let (g, rest) = rest.split_at(w);
+    let (b, e) = rest.split_at(w);
+    for ((((px, &r), &g), &b), &e) in out.chunks_exact_mut(3).zip(r).zip(g).zip(b).zip(e) {
+        let f = table[e as usize];
+        px[0] = f32::from(r) * f;
+        px[1] = f32::from(g) * f;
+        px[2] = f32::from(b) * f;
+    }
+}
+
 /// Reads scanline `y` starting at byte `p` into the planar buffer; returns
 /// the position after it.
-fn read_scanline(
+pub(crate) fn read_scanline(
     d: &[u8],
     mut p: usize,
     scan: &mut [u8],

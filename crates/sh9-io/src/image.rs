@@ -112,11 +112,7 @@ impl Image {
     pub fn flip_horizontal(&mut self) {
         let w = self.width;
         for row in self.data.chunks_exact_mut(w * 3) {
-            for x in 0..w / 2 {
-                for c in 0..3 {
-                    row.swap(x * 3 + c, (w - 1 - x) * 3 + c);
-                }
-            }
+            flip_row(row);
         }
     }
 
@@ -180,6 +176,16 @@ fn spans(n_in: usize, n_out: usize) -> Vec<Vec<(usize, f64)>> {
             v
         })
         .collect()
+}
+
+/// Reverses the pixel order of one RGB row.
+pub(crate) fn flip_row(row: &mut [f32]) {
+    let w = row.len() / 3;
+    for x in 0..w / 2 {
+        for c in 0..3 {
+            row.swap(x * 3 + c, (w - 1 - x) * 3 + c);
+        }
+    }
 }
 
 #[cfg(test)]

@@ -27,6 +27,8 @@ mod error;
 mod exr;
 mod format;
 mod hdr;
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+mod hdr_stream;
 mod image;
 mod ldr;
 mod load;

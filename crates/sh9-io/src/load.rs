@@ -65,22 +65,26 @@ pub fn load_bytes_with(bytes: &[u8], name: &str, limits: Limits) -> Result<Loade
         Format::Pfm => pfm::decode(bytes, name, limits)?,
         Format::Png | Format::Jpeg => ldr::decode(bytes, name, format, limits)?,
     };
-    if let Some(h) = hint {
-        if h != format {
-            warnings.insert(
-                0,
-                format!(
-                    "{name}: content is {} although the name suggests {}",
-                    format.long_name(),
-                    h.long_name()
-                ),
-            );
-        }
+    if let Some(note) = extension_note(name, format) {
+        warnings.insert(0, note);
     }
     Ok(Loaded {
         image,
         format,
         warnings,
+    })
+}
+
+/// The note when the content's format is not the one the name's extension
+/// suggests (the first warning of a load).
+pub(crate) fn extension_note(name: &str, format: Format) -> Option<String> {
+    let hint = Format::from_extension(Path::new(name))?;
+    (hint != format).then(|| {
+        format!(
+            "{name}: content is {} although the name suggests {}",
+            format.long_name(),
+            hint.long_name()
+        )
     })
 }
 

@@ -34,18 +34,16 @@ pub fn special_kind(ft: &FileType) -> Option<&'static str> {
     Some("special file")
 }
 
-/// Reads a whole regular file of at most `max_bytes` bytes. A directory, a
-/// FIFO, a device or a socket is refused from its metadata, before it is
-/// opened (opening a FIFO blocks until a writer comes); a larger file is
-/// refused from its size, and the read itself stops at `max_bytes + 1` in
-/// case the file grows meanwhile.
-///
-/// # Errors
-/// [`IoError::NotFound`]; [`IoError::Unreadable`] for a directory;
-/// [`IoError::NotRegular`] for a FIFO, device or socket;
-/// [`IoError::TooLarge`] (with `bytes` set) above `max_bytes`;
-/// [`IoError::Read`] when opening or reading fails.
-pub fn read_regular(path: &Path, name: &str, max_bytes: u64) -> Result<Vec<u8>, IoError> {
+/// Opens a regular file of at most `max_bytes` bytes for reading, with its
+/// length. A directory, a FIFO, a device or a socket is refused from its
+/// metadata, before it is opened (opening a FIFO blocks until a writer
+/// comes); a larger file is refused from its size. Shared by
+/// [`read_regular`] and the streaming decoders.
+pub(crate) fn open_regular(
+    path: &Path,
+    name: &str,
+    max_bytes: u64,
+) -> Result<(fs::File, u64), IoError> {
     let meta = fs::metadata(path).map_err(|e| IoError::from_read(name, &e))?;
     if meta.is_dir() {
         return Err(IoError::Unreadable {
@@ -59,23 +57,43 @@ pub fn read_regular(path: &Path, name: &str, max_bytes: u64) -> Result<Vec<u8>, 
             kind,
         });
     }
-    let too_large = |bytes: u64| IoError::TooLarge {
+    if meta.len() > max_bytes {
+        return Err(too_large(name, max_bytes, meta.len()));
+    }
+    let f = fs::File::open(path).map_err(|e| IoError::from_read(name, &e))?;
+    Ok((f, meta.len()))
+}
+
+/// A file of `bytes` bytes over the limit `max_bytes`.
+pub(crate) fn too_large(name: &str, max_bytes: u64, bytes: u64) -> IoError {
+    IoError::TooLarge {
         file: name.to_owned(),
         width: 0,
         height: 0,
         bytes,
         limit: max_bytes.saturating_sub(64 << 20) / 32,
-    };
-    if meta.len() > max_bytes {
-        return Err(too_large(meta.len()));
     }
-    let f = fs::File::open(path).map_err(|e| IoError::from_read(name, &e))?;
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
+}
+
+/// Reads a whole regular file of at most `max_bytes` bytes. A directory, a
+/// FIFO, a device or a socket is refused from its metadata, before it is
+/// opened (opening a FIFO blocks until a writer comes); a larger file is
+/// refused from its size, and the read itself stops at `max_bytes + 1` in
+/// case the file grows meanwhile.
+///
+/// # Errors
+/// [`IoError::NotFound`]; [`IoError::Unreadable`] for a directory;
+/// [`IoError::NotRegular`] for a FIFO, device or socket;
+/// [`IoError::TooLarge`] (with `bytes` set) above `max_bytes`;
+/// [`IoError::Read`] when opening or reading fails.
+pub fn read_regular(path: &Path, name: &str, max_bytes: u64) -> Result<Vec<u8>, IoError> {
+    let (f, len) = open_regular(path, name, max_bytes)?;
+    let mut bytes = Vec::with_capacity(len as usize);
     f.take(max_bytes.saturating_add(1))
         .read_to_end(&mut bytes)
         .map_err(|e| IoError::from_read(name, &e))?;
     if bytes.len() as u64 > max_bytes {
-        return Err(too_large(bytes.len() as u64));
+        return Err(too_large(name, max_bytes, bytes.len() as u64));
     }
     Ok(bytes)
 }

@@ -105,9 +105,14 @@ pub(crate) fn scan(data: &[f32], width: usize) -> PixelReport {
 /// Replaces NaN and infinite samples by 0 and negative samples by 0, and
 /// returns the report of what was found before the change.
 pub fn sanitize(img: &mut Image) -> PixelReport {
-    let w = img.width.max(1);
+    sanitize_rows(&mut img.data, img.width)
+}
+
+/// [`sanitize`] on a row-major RGB buffer with `width` pixels a row.
+pub(crate) fn sanitize_rows(data: &mut [f32], width: usize) -> PixelReport {
+    let w = width.max(1);
     let mut report = PixelReport::default();
-    for (i, px) in img.data.chunks_exact_mut(3).enumerate() {
+    for (i, px) in data.chunks_exact_mut(3).enumerate() {
         let nonfinite = px.iter().any(|v| !v.is_finite());
         let negative = !nonfinite && px.iter().any(|&v| v < 0.0);
         record(&mut report, i, w, nonfinite, negative);
@@ -120,6 +125,22 @@ pub fn sanitize(img: &mut Image) -> PixelReport {
         }
     }
     report
+}
+
+impl PixelReport {
+    /// Adds the report of rows starting at image row `y0` (pieces may come
+    /// in any order: the first positions stay the first in row-major order).
+    pub(crate) fn add_rows(&mut self, other: &PixelReport, y0: usize) {
+        let first = |a: Option<(usize, usize)>, b: Option<(usize, usize)>| match (a, b) {
+            (Some(a), Some(b)) => Some(if (b.1, b.0) < (a.1, a.0) { b } else { a }),
+            (a, b) => a.or(b),
+        };
+        let shift = |p: Option<(usize, usize)>| p.map(|(x, y)| (x, y + y0));
+        self.nonfinite += other.nonfinite;
+        self.negative += other.negative;
+        self.first_nonfinite = first(self.first_nonfinite, shift(other.first_nonfinite));
+        self.first_negative = first(self.first_negative, shift(other.first_negative));
+    }
 }
 
 impl PixelReport {

@@ -36,9 +36,24 @@ pub struct BenchArgs {
     /// to a temporary Radiance HDR), end to end.
     #[arg(long)]
     pub upsample: bool,
+
+    /// Write the first of --files box-resampled to --size as this file
+    /// (format from the extension) and exit: inputs for benchmarks/*.sh.
+    #[arg(long, value_name = "OUT", requires = "size")]
+    pub resample: Option<PathBuf>,
+
+    /// The size for --resample, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", value_parser = crate::cmd::bench_stream::parse_size)]
+    pub size: Option<(usize, usize)>,
+
+    /// Only time --files through the streaming load (sh9_io::env::stream_env,
+    /// what `sh9 coeffs` runs): decoding with the rows dropped vs decoding
+    /// with the streamed projection, from the file.
+    #[arg(long)]
+    pub stream: bool,
 }
 
-fn median_ms(repeats: usize, mut f: impl FnMut()) -> f64 {
+pub(crate) fn median_ms(repeats: usize, mut f: impl FnMut()) -> f64 {
     let mut t: Vec<f64> = (0..repeats.max(1))
         .map(|_| {
             let s = Instant::now();
@@ -77,6 +92,12 @@ fn synthetic(w: usize, h: usize) -> Vec<f32> {
 }
 
 pub fn run(args: BenchArgs) -> Result<()> {
+    if let (Some(out), Some(size)) = (&args.resample, args.size) {
+        return crate::cmd::bench_stream::resample(&args.files, size, out);
+    }
+    if args.stream {
+        return crate::cmd::bench_stream::table(&args.files, args.repeats);
+    }
     println!("| map | threads | layout build ms | projection ms | ns/texel | streaming read ms | ratio projection/read |");
     println!("|---|---|---|---|---|---|---|");
     for (kind, w, h) in [

@@ -112,8 +112,40 @@ pub fn compute(
         None => sh9::projection::project_detailed(&input.view(), &input.layout)
             .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?,
     };
+    Ok(from_projection(input, p, frame, exposure, gpu))
+}
+
+/// Loads and projects one map. On the CPU for the nine coefficients the
+/// rows are streamed into the projection (`input::project_streamed`: a
+/// Radiance file is never held decoded, the same bits); on the GPU or for
+/// `--bands` the map is loaded whole.
+fn load_and_compute(
+    path: Option<&Path>,
+    args: &CoeffsArgs,
+    gpu: Option<&crate::cmd::coeffs_gpu::GpuContext>,
+) -> Result<CoeffsResult> {
+    if gpu.is_none() && args.bands == 3 {
+        let (input, p) = crate::input::project_streamed(path, &args.env)?;
+        return Ok(from_projection(
+            input,
+            p,
+            args.frame,
+            args.env.exposure,
+            None,
+        ));
+    }
+    load_env(path, &args.env).and_then(|i| compute(i, args.frame, args.env.exposure, gpu))
+}
+
+fn from_projection(
+    input: EnvInput,
+    p: sh9::projection::Projection,
+    frame: Frame,
+    exposure: f64,
+    gpu: Option<&crate::cmd::coeffs_gpu::GpuContext>,
+) -> CoeffsResult {
     let coeffs = sh9::frame::convert(&p.coeffs, Frame::Probe, frame);
-    Ok(CoeffsResult {
+    CoeffsResult {
         input,
         coeffs,
         frame,
@@ -123,7 +155,7 @@ pub fn compute(
         gpu: gpu.map(|g| g.json_field()),
         bands: 3,
         high: None,
-    })
+    }
 }
 
 /// The JSON document of one result (schema sh9.coeffs/1).
@@ -260,8 +292,7 @@ pub fn run(args: CoeffsArgs) -> Result<()> {
     let results: Vec<Result<CoeffsResult>> = inputs
         .par_iter()
         .map(|p| {
-            let r = load_env(p.as_deref(), &args.env)
-                .and_then(|i| compute(i, args.frame, args.env.exposure, gpu.as_ref()))
+            let r = load_and_compute(p.as_deref(), &args, gpu.as_ref())
                 .and_then(|r| crate::cmd::export::shape_result(r, &args.shape))
                 .and_then(|r| with_bands(r, &args));
             bar.inc(1);

@@ -11,18 +11,29 @@
 //!    faces), else detected from the aspect ratio (a square image is a
 //!    Debevec angular probe), built once per size (the private `cache` module).
 //!
+//! [`stream_env`] is the same load for a consumer that takes rows (the
+//! projection): Radiance HDR files are decoded and handed over a block of
+//! rows at a time, the policy and the exposure applied to each block and
+//! decided from the totals, with the same results, notes and errors;
+//! every other source is loaded whole by [`load_env`] and handed over as
+//! one block.
+//!
 //! Errors are [`LoadError`]s: one line naming the file, no front end's
 //! flag; [`LoadError::hint`] gives the typed hint each front end words.
 
 mod cache;
 mod error;
 mod policy;
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+mod stream;
 
 pub use error::{Hint, LoadError};
 pub use policy::{
     apply as apply_pixel_policy, apply_exposure, check_exposure, decide as decide_pixel_policy,
     sanitize_into, scan_pixels, PixelPolicy, Warning,
 };
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+pub use stream::{stream_env, StreamedEnv, STREAM_ROWS};
 
 use sh9::layout::{EnvLayout, LayoutKind};
 

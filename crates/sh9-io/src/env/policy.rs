@@ -163,3 +163,63 @@ pub fn check_exposure(exposure: f64) -> Result<(), LoadError> {
         Err(LoadError::BadExposure { exposure })
     }
 }
+
+/// The policy and the exposure applied to an image that arrives in row
+/// pieces ([`super::stream_env`]): each piece is sanitized (under
+/// [`PixelPolicy::Sanitize`]) and scaled as it comes, and the decisions that
+/// need the whole image (refusing NaN/Inf, the negative-pixel warning, an
+/// overflowing exposure) are taken by [`RowPolicy::finish`] from the totals,
+/// with the whole-image path's messages and precedence.
+#[derive(Debug)]
+pub(crate) struct RowPolicy {
+    policy: PixelPolicy,
+    exposure: f64,
+    width: usize,
+    report: PixelReport,
+    overflow: usize,
+}
+
+impl RowPolicy {
+    pub fn new(policy: PixelPolicy, exposure: f64, width: usize) -> Self {
+        Self {
+            policy,
+            exposure,
+            width,
+            report: PixelReport::default(),
+            overflow: 0,
+        }
+    }
+
+    /// Polices rows starting at image row `y0`, in place.
+    pub fn rows(&mut self, y0: usize, data: &mut [f32]) {
+        let r = match self.policy {
+            PixelPolicy::Sanitize => crate::validate::sanitize_rows(data, self.width),
+            PixelPolicy::Refuse => crate::validate::scan(data, self.width),
+        };
+        self.report.add_rows(&r, y0);
+        if self.exposure != 1.0 {
+            let s = self.exposure as f32;
+            for v in data.iter_mut() {
+                *v *= s;
+            }
+            self.overflow += crate::validate::scan(data, self.width).nonfinite;
+        }
+    }
+
+    /// The whole-image decisions, in [`super::finish`]'s order: policy, then
+    /// exposure.
+    pub fn finish(self, name: &str, warnings: &mut Vec<Warning>) -> Result<(), LoadError> {
+        if decide(name, &self.report, self.policy, warnings)? {
+            let notes = self.report.sanitize_notes(name);
+            warnings.extend(notes.into_iter().map(Warning::Sanitized));
+        }
+        if self.exposure != 1.0 && (self.overflow > 0 || !(self.exposure as f32).is_finite()) {
+            return Err(LoadError::ExposureOverflow {
+                file: name.to_owned(),
+                exposure: self.exposure,
+                count: self.overflow.max(1),
+            });
+        }
+        Ok(())
+    }
+}

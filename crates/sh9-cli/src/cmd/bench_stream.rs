@@ -1,0 +1,82 @@
+//! `sh9 bench --stream` and `--resample`: the streaming load of big maps
+//! against decoding alone, and the resampled inputs the benchmark scripts
+//! under `benchmarks/` time.
+
+use crate::cmd::bench::median_ms;
+use crate::error::{CliError, Result};
+use sh9::projection::StreamProjector;
+use sh9_io::env::{stream_env, LoadOptions, Source};
+use std::path::{Path, PathBuf};
+
+/// `WIDTHxHEIGHT`, both at least 1.
+pub fn parse_size(s: &str) -> std::result::Result<(usize, usize), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("{s:?}: expected WIDTHxHEIGHT, e.g. 16384x8192"))?;
+    let n = |v: &str| v.trim().parse::<usize>().ok().filter(|&v| v > 0);
+    match (n(w), n(h)) {
+        (Some(w), Some(h)) => Ok((w, h)),
+        _ => Err(format!("{s:?}: expected WIDTHxHEIGHT, e.g. 16384x8192")),
+    }
+}
+
+/// Writes the first of `files` box-resampled to `size` as `out`.
+pub fn resample(files: &[PathBuf], (w, h): (usize, usize), out: &Path) -> Result<()> {
+    let first = files
+        .first()
+        .ok_or_else(|| CliError::usage("--resample needs a file in --files"))?;
+    let opts = LoadOptions {
+        limits: sh9_io::Limits {
+            max_pixels: u64::MAX,
+        },
+        ..Default::default()
+    };
+    let img = sh9_io::load_env(Source::Path(first), &opts)?.image;
+    sh9_io::save(
+        out,
+        &img.resample_box(w, h),
+        &sh9_io::SaveOptions::default(),
+    )?;
+    Ok(())
+}
+
+/// Medians of the streaming load per file: rows dropped, rows projected.
+pub fn table(files: &[PathBuf], repeats: usize) -> Result<()> {
+    println!("| file | size | streamed | decode alone ms | decode + project ms | ratio |");
+    println!("|---|---|---|---|---|---|");
+    let opts = LoadOptions {
+        limits: sh9_io::Limits {
+            max_pixels: u64::MAX,
+        },
+        ..Default::default()
+    };
+    for f in files {
+        let mut info = None;
+        let decode = median_ms(repeats, || {
+            let env = stream_env(Source::Path(f), &opts, &mut |_, _, rows| {
+                std::hint::black_box(rows);
+            });
+            info = env.ok().map(|e| (e.width, e.height, e.streamed));
+        });
+        let Some((w, h, streamed)) = info else {
+            return Err(CliError::runtime(format!(
+                "{}: cannot be loaded",
+                f.display()
+            )));
+        };
+        let full = median_ms(repeats, || {
+            let mut proj: Option<StreamProjector> = None;
+            let _ = stream_env(Source::Path(f), &opts, &mut |layout, y0, rows| {
+                let p = proj.get_or_insert_with(|| StreamProjector::new(layout.clone()));
+                let _ = p.feed(y0, rows);
+            });
+            std::hint::black_box(proj.map(|p| p.finish()));
+        });
+        println!(
+            "| {} | {w}x{h} | {streamed} | {decode:.1} | {full:.1} | {:.2} |",
+            f.display(),
+            full / decode
+        );
+    }
+    Ok(())
+}
