@@ -2,7 +2,7 @@
 """Runs the shell and Python code blocks of the README and docs as written,
 so that they cannot rot (issue 16, item 8).
 
-    python3 scripts/doc-snippets.py SH9_BINARY [PYTHON]
+    python3 scripts/doc-snippets.py SH9_BINARY PYTHON
 
 Every ```sh / ```bash block of README.md, docs/*.md, BENCHMARKS.md and
 RESULTS.md runs with `bash -euo pipefail` in one scratch folder per
@@ -10,12 +10,19 @@ document, in order (a block may use what an earlier block of the same
 document wrote), beside the files the examples name (FIXTURES: small maps
 made from the shared probes with `sh9 irradiance`, so that the exact-sum
 examples take seconds in a debug build; the shared meshes) and with `sh9`
-on PATH. Every ```python block of docs/*.md and RESULTS.md runs with PYTHON
-(a venv holding the bindings); README.md's and python/README.md's Python
+on PATH. Every ```python block of docs/*.md, BENCHMARKS.md and RESULTS.md
+runs the same way with PYTHON (a venv holding the bindings: .venv, made by
+scripts/setup.d/20-python.sh); README.md's and python/README.md's Python
 blocks run in scripts/test.d/25-wheel.sh against the wheel.
 
-Blocks that cannot run here are marked in the Markdown, on the line right
-before the fence:
+A block that is a file the text runs (a script shown in full, then used by
+name in another block) is marked on the line right before its fence:
+
+    <!-- doc-test: file NAME -->
+
+and is written to NAME in the document's folder before any block of that
+document runs (a Python file is also byte-compiled, so a syntax error fails
+even where nothing runs it). Blocks that cannot run here are marked:
 
     <!-- doc-test: skip REASON -->
 
@@ -52,6 +59,9 @@ FIXTURES = {
     "sky.exr": ("probes/latlong/grace_latlong_512x256.hdr", "latlong", 24),
     "dataset/a.hdr": ("probes/latlong/grace_latlong_512x256.hdr", "latlong", 16),
     "dataset/b.hdr": ("probes/cross/stpeters_cross.hdr", "vcross", 8),
+    "royal_esplanade_1k.hdr": ("probes/polyhaven/royal_esplanade_1k.hdr", "latlong", 24),
+    "hdris/outdoor/venice.hdr": ("probes/polyhaven/venice_sunset_1k.hdr", "latlong", 16),
+    "hdris/studio.hdr": ("probes/polyhaven/studio_small_03_1k.hdr", "latlong", 16),
     "model.glb": "meshes/gltf/BoxTextured.glb",
     "m.glb": "meshes/gltf/BoxTextured.glb",
 }
@@ -110,9 +120,34 @@ def check_skipped(sh9, body, where):
     return problems
 
 
+def write_files(text, work, doc):
+    """The `file NAME` blocks of a document, written into its folder."""
+    problems = []
+    for m in FENCE.finditer(text):
+        mark = m.group("mark") or ""
+        if not mark.startswith("file "):
+            continue
+        name = mark[len("file "):].strip()
+        where = f"{doc}:{text[: m.start('body')].count(chr(10))}"
+        if not re.fullmatch(r"[\w.-]+", name):
+            problems.append(f"{where}: bad file name '{name}'")
+            continue
+        path = os.path.join(work, name)
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(m.group("body"))
+        if m.group("lang") == "python" or name.endswith(".py"):
+            r = subprocess.run([sys.executable, "-m", "py_compile", path], capture_output=True, text=True)
+            if r.returncode != 0:
+                problems.append(f"{where}: {name} does not compile:\n{r.stderr[-1000:]}")
+    return problems
+
+
 def main():
+    if len(sys.argv) != 3:
+        print("usage: doc-snippets.py SH9_BINARY PYTHON", file=sys.stderr)
+        return 2
     sh9 = os.path.abspath(sys.argv[1])
-    python = sys.argv[2] if len(sys.argv) > 2 else None
+    python = sys.argv[2]
     top = tempfile.mkdtemp(prefix="sh9-doc-snippets-")
     failures, ran, skipped = [], 0, 0
     try:
@@ -134,8 +169,10 @@ def main():
                 where = f"{doc}:{line}"
                 if lang not in ("sh", "bash", "python"):
                     continue
-                if lang == "python" and (doc == "README.md" or python is None):
+                if lang == "python" and doc == "README.md":
                     continue  # README's: 25-wheel.sh
+                if mark is not None and mark.startswith("file "):
+                    continue  # written by write_files
                 if mark is not None:
                     if not mark.startswith("skip"):
                         failures.append(f"{where}: unknown marker '{mark}'")
@@ -144,6 +181,7 @@ def main():
                     continue
                 if not made:
                     make_fixtures(sh9, work)
+                    failures += write_files(text, work, doc)
                     made = True
                 cmd = ["bash", "-euo", "pipefail", "-c", body] if lang != "python" else [python, "-c", body]
                 try:
