@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Node.js (>= 18, for node:test) and the engines' npm packages the engine
-# tests run (three, @babylonjs/core, @babylonjs/loaders; versions pinned in
-# tests/engines/package.json and package-lock.json).
+# tests run (three, @babylonjs/core, @babylonjs/loaders, filament,
+# playwright-core; versions pinned in tests/engines/package.json and
+# package-lock.json).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
@@ -22,7 +23,7 @@ cd tests/engines
 # Reinstall only when the lock changed (npm ci wipes node_modules).
 stamp=node_modules/.sh9-lock-sha
 want=$(sha256sum package-lock.json | cut -d' ' -f1)
-if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ] || [ ! -d node_modules/three ] || [ ! -d node_modules/@babylonjs/core ] || [ ! -d node_modules/@babylonjs/loaders ]; then
+if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ] || [ ! -d node_modules/three ] || [ ! -d node_modules/@babylonjs/core ] || [ ! -d node_modules/@babylonjs/loaders ] || [ ! -d node_modules/filament ]; then
   npm ci --no-audit --no-fund --loglevel=error
   echo "$want" > "$stamp"
 fi

@@ -73,3 +73,19 @@ export function meanOf(vals) {
   for (const v of vals) s += (v[0] + v[1] + v[2]) / 3;
   return s / vals.length;
 }
+
+/**
+ * Babylon's renderer on a SphericalPolynomial `p` (PBRMaterial's default
+ * `brdf.useSphericalHarmonics` path): the material uploads
+ * `p.preScaledHarmonics` (the harmonics `p` was made from by FromHarmonics,
+ * or SphericalHarmonics.FromPolynomial(p), times SH3ylmBasisConstants) and
+ * computeEnvironmentIrradiance (Shaders/ShadersInclude/harmonicsFunctions.fx)
+ * sums them times 1, y, z, x, yx, yz, 3z^2-1, zx, x^2-y^2: the Lambertian
+ * outgoing radiance for albedo 1 (E/pi), per channel.
+ */
+export function babylonRenderSH(p, [x, y, z]) {
+  const h = p.preScaledHarmonics;
+  const b = [1, y, z, x, y * x, y * z, 3 * z * z - 1, z * x, x * x - y * y];
+  const keys = ["l00", "l1_1", "l10", "l11", "l2_2", "l2_1", "l20", "l21", "l22"];
+  return [0, 1, 2].map((c) => keys.reduce((s, k, i) => s + [h[k].x, h[k].y, h[k].z][c] * b[i], 0));
+}

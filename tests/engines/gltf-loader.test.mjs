@@ -2,8 +2,9 @@
 // EXT_lights_image_based extension) reads a glTF asset built around
 // `sh9 export --format gltf`, in Node with Babylon's NullEngine; the scene's
 // resulting environment texture is evaluated the way Babylon's PBR shader
-// does (reflectionMatrix * normalW into computeEnvironmentIrradiance) and
-// compared with `sh9 eval` at the same directions.
+// does (reflectionMatrix * normalW into computeEnvironmentIrradiance of the
+// harmonics the material uploads) and compared with `sh9 eval` at the same
+// directions. The pixels Babylon draws: render.test.mjs.
 //
 // The frame tested is the extension's: its irradiance and its specular cube
 // map share the standard (OpenGL) cube-map orientation, which is sh9's probe
@@ -24,7 +25,7 @@ import "@babylonjs/loaders/glTF/2.0/index.js";
 // Defines BaseTexture.sphericalPolynomial (a side-effect module that PBRMaterial
 // imports in an app).
 import "@babylonjs/core/Materials/Textures/baseTexture.polynomial.js";
-import { coeffsJson, fibonacci, maxRelErr, meanOf, sh9, sh9Eval } from "./common.mjs";
+import { babylonRenderSH, coeffsJson, fibonacci, maxRelErr, meanOf, sh9, sh9Eval } from "./common.mjs";
 
 // The extension requires a specular cube map; sh9 writes none (its
 // extras.sh9.missing says so). A 1x1 black PNG for each of the six faces
@@ -90,31 +91,25 @@ async function loadEnvironment(asset, rightHanded) {
  * (Shaders/ShadersInclude/pbrBlockReflection.fx): the world normal (the
  * loader's root node mirrors z in a left-handed scene), through the
  * texture's reflection matrix, z negated when REFLECTIONMAP_OPPOSITEZ is
- * defined (materialHelper: a right-handed scene and no invertZ), then
- * computeEnvironmentIrradiance (harmonicsFunctions.fx) of the polynomial,
- * which is E/pi; times pi for E.
+ * defined (materialHelper: a right-handed scene and no invertZ), then the
+ * renderer's default harmonics path (babylonRenderSH), which is E/pi; times
+ * pi for E.
  */
 function babylonIrradiance(env, [x, y, z], rightHanded) {
   const world = new Vector3(x, y, rightHanded ? z : -z);
   const v = Vector3.TransformNormal(world, env.getReflectionTextureMatrix());
   if (rightHanded && !env.invertZ) v.z = -v.z;
-  const p = env.sphericalPolynomial;
-  const ch = (q, c) => [q.x, q.y, q.z][c];
-  return [0, 1, 2].map((c) => {
-    const zz = ch(p.zz, c);
-    return Math.PI * (zz + ch(p.x, c) * v.x + ch(p.y, c) * v.y + ch(p.z, c) * v.z
-      + (ch(p.xx, c) - zz) * v.x * v.x + (ch(p.yy, c) - zz) * v.y * v.y
-      + ch(p.xy, c) * v.x * v.y + ch(p.yz, c) * v.y * v.z + ch(p.zx, c) * v.z * v.x);
-  });
+  return babylonRenderSH(env.sphericalPolynomial, [v.x, v.y, v.z]).map((e) => Math.PI * e);
 }
 
 /** The asset normal whose lookup in Babylon is the cube-map direction d. */
 const assetNormal = ([x, y, z]) => [x, y, -z];
 
 const MAPS = ["polyhaven/venice_sunset_1k.hdr", "cross/stpeters_cross.hdr"];
-// Babylon's FromHarmonics uses six-digit constants (0.886277 for
-// pi * 0.282095 = 0.886227, 5.6e-5 relative): 1e-4 of the mean irradiance.
-const TOL = 1e-4;
+// The loader's FromHarmonics keeps its harmonics for the renderer and
+// preScaleForRendering's constants are exact; the reflection matrix is a
+// float32 identity here: float64 rounding only. 1e-9 of the mean E.
+const TOL = 1e-9;
 
 for (const rightHanded of [false, true]) {
   const hand = rightHanded ? "right-handed" : "default left-handed";

@@ -1,10 +1,12 @@
-// The engines' own renderers as judges: three.js's WebGLRenderer (in
-// Debian's headless Chromium, WebGL2 on SwiftShader) draws a unit sphere of
-// albedo 0.8 lit only by sh9's --format threejs export, and the image is
-// compared pixel by pixel with `sh9 render` of the same scene (same sphere,
-// camera, linear float output). Maps: two shared probes and two synthetic
-// sun maps. A deliberately mirrored export must fail. Images (EXR from sh9,
-// PFM from the engine, and a difference image) go to
+// The engines' own renderers as judges: three.js's WebGLRenderer,
+// Babylon.js's PBRMaterial and Filament's web build (in Debian's headless
+// Chromium, WebGL2 on SwiftShader) each draw a unit sphere of albedo 0.8 lit
+// only by sh9's --format threejs / babylon / filament export, and each image
+// is compared
+// pixel by pixel with `sh9 render` of the same scene (same sphere, camera,
+// linear float output). Maps: two shared probes and two synthetic sun maps.
+// A deliberately mirrored export must fail. Images (EXR from sh9, PFM from
+// the engine, a difference image and a PNG figure) go to
 // tests/engines/test-artifacts/. Figures: docs/conventions.md.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
@@ -231,32 +233,105 @@ const MAPS = [
 // bound 1e-2. A mirrored export differs by tens of percent.
 const TOL_DISC = 2e-3;
 const TOL_RIM = 1e-2;
+// Babylon: the same geometry, plus two things of its own. Its harmonics
+// come from SphericalHarmonics.FromPolynomial (six-digit constants, 2e-5,
+// babylon.test.mjs). And PBRMaterial evaluates the irradiance per vertex by
+// default (USESPHERICALINVERTEX) and interpolates it across each facet:
+// linear interpolation over an edge of h = 2 pi / 128 = 0.049 rad errs by at
+// most h^2 / 8 max|E''|, and the second derivative of a band-2 function
+// along the sphere is at most l (l + 1) = 6 times its amplitude, itself at
+// most E_max: 1.8e-3, on top of the 1.4e-3 above. Disc bound 4e-3; rim
+// 1.2e-2.
+const TOL_DISC_BABYLON = 4e-3;
+const TOL_RIM_BABYLON = 1.2e-2;
+// Filament: the same geometry (its sphere is a GLB of the same 128 x 64
+// layout), irradiance per fragment in float32 from the export's nine
+// pre-scaled float3, and an 8-bit colour buffer: the lighting is scaled so
+// that sh9's brightest pixel lands at 0.9 of the range, so rounding to the
+// nearest of 255 codes errs by at most 0.5 / (255 x 0.9) = 2.2e-3 of the
+// peak, on top of the 1.4e-3 above. Disc bound 4e-3; rim 1.2e-2.
+const TOL_DISC_FILAMENT = 4e-3;
+const TOL_RIM_FILAMENT = 1.2e-2;
+const FILAMENT_PEAK = 0.9;
 
-for (const [name, map] of MAPS) {
-  test(`three.js renders sh9's threejs export like sh9 render (${name})`, async () => {
-    const cj = join(work, `render-${name}.json`);
-    writeFileSync(cj, sh9(["coeffs", "--json", map()]));
-    const ours = sh9Render(cj, `threejs-${name}`);
-    const exported = JSON.parse(sh9(["export", cj, "--format", "threejs"]));
-    const coefficients = exported.coefficients ?? exported;
-    const got = await page.evaluate((a) => window.renderThree(a), { coefficients, size: SIZE, distance: DISTANCE, fov: FOV });
-    const img = Float32Array.from(got.pixels);
-    writePfm(join(artifacts, `threejs-${name}.three.pfm`), img);
-    const { disc, rim } = compare(img, ours, `threejs-${name}`, true);
-    writeFigure(join(artifacts, `threejs-${name}.png`), ours, img, true);
-    const pct = (v) => `${(100 * v).toFixed(3)}%`;
-    console.log(`three.js r${got.info.three} vs sh9 render, ${name}: disc max ${pct(disc.max)} mean ${pct(disc.mean)} (${disc.n} px), rim max ${pct(rim.max)} (${rim.n} px), of the peak`);
-    assert.ok(disc.n > 0.15 * SIZE * SIZE, `${name}: too few sphere pixels (${disc.n})`);
-    assert.ok(disc.max < TOL_DISC, `${name}: disc ${disc.max}`);
-    assert.ok(rim.max < TOL_RIM, `${name}: rim ${rim.max}`);
-
-    // The mirrored export (x -> -x in three.js's frame: coefficients odd in
-    // x, L11 L2-2 L21, negated) must fail.
-    const m = coefficients.slice();
-    for (const i of [3, 4, 7]) for (let c = 0; c < 3; c++) m[3 * i + c] = -m[3 * i + c];
-    const bad = await page.evaluate((a) => window.renderThree(a), { coefficients: m, size: SIZE, distance: DISTANCE, fov: FOV });
-    const rm = compare(Float32Array.from(bad.pixels), ours, `threejs-${name}-mirrored`, true);
-    console.log(`  the mirrored export: disc max ${pct(rm.disc.max)}`);
-    assert.ok(rm.disc.max > 10 * TOL_DISC, `${name}: the mirrored export passed (${rm.disc.max})`);
-  });
+// The mirrored export (x -> -x in the engine's frame: the coefficients odd
+// in x, L11 L2-2 L21, negated) must fail. Each engine's export lists them
+// in its own order.
+function mirrorThree(coefficients) {
+  const m = coefficients.slice();
+  for (const i of [3, 4, 7]) for (let c = 0; c < 3; c++) m[3 * i + c] = -m[3 * i + c];
+  return m;
 }
+// Babylon's polynomial order x, y, z, xx, yy, zz, yz, zx, xy: x and xy, zx.
+const mirrorBabylon = (values) => values.map((v, k) => ([0, 7, 8].includes(k) ? v.map((e) => -e) : v));
+
+const ENGINES = [
+  {
+    name: "three.js",
+    tag: "threejs",
+    tol: [TOL_DISC, TOL_RIM],
+    light: (cj) => {
+      const exported = JSON.parse(sh9(["export", cj, "--format", "threejs"]));
+      return exported.coefficients ?? exported;
+    },
+    mirror: mirrorThree,
+    render: (coefficients) => page.evaluate((a) => window.renderThree(a), { coefficients, size: SIZE, distance: DISTANCE, fov: FOV }),
+    version: (info) => `r${info.three}`,
+  },
+  {
+    name: "Babylon.js",
+    tag: "babylon",
+    tol: [TOL_DISC_BABYLON, TOL_RIM_BABYLON],
+    light: (cj) => JSON.parse(sh9(["export", cj, "--format", "babylon"])).sphericalPolynomial.values,
+    mirror: mirrorBabylon,
+    render: (polynomial) => page.evaluate((a) => window.renderBabylon(a), { polynomial, size: SIZE, distance: DISTANCE, fov: FOV }),
+    version: (info) => info.babylon,
+  },
+  {
+    name: "Filament",
+    tag: "filament",
+    tol: [TOL_DISC_FILAMENT, TOL_RIM_FILAMENT],
+    // The nine `(r, g, b);` lines of cmgen's --sh-shader form, in sh9's order.
+    light: (cj) => [...sh9(["export", cj, "--format", "filament"]).matchAll(/^\(([^)]*)\);/gm)].flatMap((m) => m[1].split(",").map(Number)),
+    mirror: mirrorThree, // the same order and monomials as three.js's
+    render: (sh, peak) => page.evaluate((a) => window.renderFilament(a), { sh, gain: FILAMENT_PEAK / peak, size: SIZE, distance: DISTANCE, fov: FOV }),
+    version: (info) => info.filament,
+  },
+];
+
+/** sh9's brightest sphere pixel (the scale of every comparison). */
+function peakOf(ours) {
+  let peak = 0;
+  for (let i = 0; i < SIZE * SIZE; i++) if (ours[4 * i + 3] >= 1) peak = Math.max(peak, ours[4 * i], ours[4 * i + 1], ours[4 * i + 2]);
+  return peak;
+}
+
+const pct = (v) => `${(100 * v).toFixed(3)}%`;
+for (const engine of ENGINES)
+  for (const [name, map] of MAPS) {
+    test(`${engine.name} renders sh9's ${engine.tag} export like sh9 render (${name})`, async () => {
+      const cj = join(work, `render-${name}.json`);
+      writeFileSync(cj, sh9(["coeffs", "--json", map()]));
+      const ours = sh9Render(cj, `${engine.tag}-${name}`);
+      const light = engine.light(cj);
+      assert.equal(light.flat().length, 27, "nine RGB coefficients");
+      const got = await engine.render(light, peakOf(ours));
+      const img = Float32Array.from(got.pixels);
+      writePfm(join(artifacts, `${engine.tag}-${name}.engine.pfm`), img);
+      // Each engine's image is the mirror of sh9 render's on screen:
+      // three.js's axes (det -1), Babylon's left-handed scene, Filament's
+      // frame (cmgen's mirrored cube map, X = -x_probe).
+      const { disc, rim } = compare(img, ours, `${engine.tag}-${name}`, true);
+      writeFigure(join(artifacts, `${engine.tag}-${name}.png`), ours, img, true);
+      console.log(`${engine.name} ${engine.version(got.info)} vs sh9 render, ${name}: disc max ${pct(disc.max)} mean ${pct(disc.mean)} (${disc.n} px), rim max ${pct(rim.max)} (${rim.n} px), of the peak`);
+      const [tolDisc, tolRim] = engine.tol;
+      assert.ok(disc.n > 0.15 * SIZE * SIZE, `${name}: too few sphere pixels (${disc.n})`);
+      assert.ok(disc.max < tolDisc, `${name}: disc ${disc.max}`);
+      assert.ok(rim.max < tolRim, `${name}: rim ${rim.max}`);
+
+      const bad = await engine.render(engine.mirror(light), peakOf(ours));
+      const rm = compare(Float32Array.from(bad.pixels), ours, `${engine.tag}-${name}-mirrored`, true);
+      console.log(`  the mirrored export: disc max ${pct(rm.disc.max)}`);
+      assert.ok(rm.disc.max > 10 * tolDisc, `${name}: the mirrored export passed (${rm.disc.max})`);
+    });
+  }

@@ -9,23 +9,32 @@
 //! loader (loaders/glTF/2.0/Extensions/EXT_lights_image_based.ts) does
 //! `SphericalHarmonics.FromArray(irradianceCoefficients)`,
 //! `scaleInPlace(intensity)`, `convertIrradianceToLambertianRadiance()`
-//! (x 1/pi), `SphericalPolynomial.FromHarmonics(..)` (x A_l K / pi, with the
-//! Condon-Shortley basis). For the rendered value to be RH2001's E/pi the
-//! array must therefore hold `pi * L_lm` with the Condon-Shortley phase,
-//! which is what sh9 writes. Other readers may differ: the JSON says so in
-//! `extras.sh9`.
+//! (x 1/pi) and `SphericalPolynomial.FromHarmonics(..)`, which keeps those
+//! harmonics; Babylon's renderer (PBRMaterial, default
+//! `brdf.useSphericalHarmonics`) then evaluates them as they are, with its
+//! Condon-Shortley basis (`preScaledHarmonics`, harmonicsFunctions.fx), as
+//! the Lambertian outgoing radiance `E/pi`. So the array holds the
+//! irradiance coefficients `E_lm = A_l L_lm` (RH2001 eq. 7), the
+//! Condon-Shortley phase applied, which is what the extension's name for
+//! them says. (Earlier sh9 builds wrote `pi L_lm`, which Babylon's polynomial
+//! path read as E/pi but its renderer drew as the radiance; the
+//! tests/engines render test found it.) Other readers may differ: the JSON
+//! says so in `extras.sh9`.
 
 use crate::convention::with_cs_phase;
 use crate::frames::{generic, to_frame};
 use crate::Source;
 use serde_json::json;
-use std::f64::consts::PI;
+use sh9::irradiance::irradiance_coeffs;
 
-/// The 9 x 3 `irradianceCoefficients`.
+/// The 9 x 3 `irradianceCoefficients`: `E_lm = A_l L_lm` with the
+/// Condon-Shortley phase.
 pub fn coefficients(src: &Source) -> [[f64; 3]; 9] {
-    with_cs_phase(&to_frame(&src.coeffs, &generic(src.frame)))
-        .scaled(PI)
-        .c
+    with_cs_phase(&irradiance_coeffs(&to_frame(
+        &src.coeffs,
+        &generic(src.frame),
+    )))
+    .c
 }
 
 /// A glTF JSON fragment with one `EXT_lights_image_based` light holding
@@ -46,7 +55,7 @@ pub fn export(src: &Source) -> String {
                             "frame": f.name,
                             "frame_description": f.description,
                             "sign": "with the Condon-Shortley phase (L1-1, L11, L2-1, L21 negated relative to sh9), as Babylon.js's loader reads them",
-                            "scale": "pi * L_lm (L_lm = raw radiance coefficients): Babylon's loader divides by pi and convolves, giving E/pi",
+                            "scale": "irradiance coefficients E_lm = A_l L_lm (RH2001 eq. 7; L_lm = raw radiance coefficients): Babylon's loader divides by pi and its renderer evaluates them as E/pi",
                             "missing": "specularImages and specularImageSize (required by the extension) are not produced by sh9",
                             "notes": src.notes,
                         }

@@ -195,96 +195,102 @@ fn unity_shade_sh9() {
     }
 }
 
+/// Babylon's renderer on harmonics `h` (its sign): PBRMaterial's default
+/// `brdf.useSphericalHarmonics` path, `preScaleForRendering` (times
+/// `SH3ylmBasisConstants`, the basis constants with the Condon-Shortley
+/// sign) then `computeEnvironmentIrradiance` (harmonicsFunctions.fx), which
+/// sums them times `1, y, z, x, yx, yz, 3z^2-1, zx, x^2-y^2`: the Lambertian
+/// outgoing radiance for albedo 1.
+fn babylon_render_sh(h: impl Fn(usize) -> f64, [x, y, z]: [f64; 3]) -> f64 {
+    let k = sh9_export::convention::poly_constants();
+    let cs = sh9_export::convention::CS_SIGN;
+    let mono = [
+        1.0,
+        y,
+        z,
+        x,
+        x * y,
+        y * z,
+        3.0 * z * z - 1.0,
+        x * z,
+        x * x - y * y,
+    ];
+    (0..9).map(|i| h(i) * cs[i] * k[i] * mono[i]).sum()
+}
+
 #[test]
-fn babylon_polynomial_and_harmonics() {
-    // Babylon computeEnvironmentIrradiance (harmonicsFunctions.fx):
-    // ZZ + X x + Y y + Z z + (XX-ZZ) x^2 + (YY-ZZ) y^2 + XY xy + YZ yz + ZX zx
-    // = E/pi. Frame = probe (checked with Babylon's own panorama code in the
-    // Node test). Harmonics: SphericalPolynomial.FromHarmonics, with the exact
-    // constants A_l K_lm instead of Babylon's 6-digit ones.
+fn babylon_harmonics_render_as_e_over_pi_and_polynomial_is_from_harmonics() {
+    // Frame = probe (checked with Babylon's own panorama code in the Node
+    // test; the renders in tests/engines/render.test.mjs).
     let doc = json(Format::Babylon);
     let p = &doc["sphericalPolynomial"]["values"];
     let g = |k: usize, ch: usize| num(&p[k][ch]);
     let h = &doc["sphericalHarmonics"]["values"];
     let hv = |i: usize, ch: usize| num(&h[i][ch]);
-    let [c1, c2, c3, c4, c5] = sh9::irradiance::matrix_constants();
+    let [c1, c2, _, c4, c5] = sh9::irradiance::matrix_constants();
     for d in dirs() {
-        let [x, y, z] = d;
         let want = sh9::irradiance(&coeffs(), d);
         for ch in 0..3 {
-            let (px, py, pz, xx, yy, zz, yz, zx, xy) = (
-                g(0, ch),
-                g(1, ch),
-                g(2, ch),
-                g(3, ch),
-                g(4, ch),
-                g(5, ch),
-                g(6, ch),
-                g(7, ch),
-                g(8, ch),
-            );
-            let e = zz
-                + px * x
-                + py * y
-                + pz * z
-                + (xx - zz) * x * x
-                + (yy - zz) * y * y
-                + xy * x * y
-                + yz * y * z
-                + zx * z * x;
+            let e = babylon_render_sh(|i| hv(i, ch), d);
+            assert!(close(e, want[ch] / PI), "{d:?} ch{ch}: {e}");
+        }
+    }
+    for ch in 0..3 {
+        // The polynomial is FromHarmonics of the harmonics (exact
+        // constants): x = -l11 * 2 c2 (Babylon's 1.02333), zz = l00 c4 +
+        // l20 * 2 c5 (0.886277 [sic], 0.495417), yz = -l2_1 * 2 c1
+        // (0.858086), all / pi.
+        assert!(close(-hv(3, ch) * 2.0 * c2 / PI, g(0, ch)));
+        assert!(close(
+            (hv(0, ch) * c4 + hv(6, ch) * 2.0 * c5) / PI,
+            g(5, ch)
+        ));
+        assert!(close(-hv(5, ch) * 2.0 * c1 / PI, g(6, ch)));
+        // And Babylon's SphericalHarmonics.FromPolynomial (six-digit
+        // constants, so 1e-5) gives the harmonics back: what the renderer
+        // uploads for a polynomial made with FromArray.
+        let (xx, yy, zz) = (g(3, ch), g(4, ch), g(5, ch));
+        let back = [
+            PI * (0.376127 * xx + 0.376127 * yy + 0.376126 * zz),
+            -PI * 0.977204 * g(1, ch),
+            PI * 0.977204 * g(2, ch),
+            -PI * 0.977204 * g(0, ch),
+            PI * 1.16538 * g(8, ch),
+            -PI * 1.16538 * g(6, ch),
+            PI * (1.34567 * zz - 0.672834 * xx - 0.672834 * yy),
+            -PI * 1.16538 * g(7, ch),
+            PI * 1.16538 * (xx - yy),
+        ];
+        let scale = hv(0, ch).abs();
+        for (i, b) in back.iter().enumerate() {
             assert!(
-                close(e, want[ch] / PI),
-                "{d:?} ch{ch}: {e} vs {}",
-                want[ch] / PI
+                (b - hv(i, ch)).abs() < 1e-5 * scale,
+                "l{i} ch{ch}: {b} vs {}",
+                hv(i, ch)
             );
-            // FromHarmonics: x = -l11 * 1.02333 (= 2 c2), y = -l1_1 * 2 c2,
-            // z = l10 * 2 c2, xx = l00 c4 - l20 c5 + l22 c1, ... all / pi.
-            let fx = -hv(3, ch) * 2.0 * c2 / PI;
-            let fzz = (hv(0, ch) * c4 + hv(6, ch) * 2.0 * c5) / PI;
-            let fyz = -hv(5, ch) * 2.0 * c1 / PI;
-            assert!(close(fx, px) && close(fzz, zz) && close(fyz, yz));
-            let _ = c3;
         }
     }
 }
 
 #[test]
-fn gltf_as_babylon_loader_reads_it() {
+fn gltf_as_babylon_loader_and_renderer_read_it() {
     // Babylon EXT_lights_image_based loader: FromArray(irradianceCoefficients)
     // .scaleInPlace(intensity).convertIrradianceToLambertianRadiance() (/pi),
-    // then FromHarmonics (Condon-Shortley basis, x A_l K / pi). The result
-    // must be E/pi at the same direction (frame = the one asked for).
+    // then FromHarmonics, which keeps those harmonics for the renderer
+    // (babylon_render_sh). The result must be E/pi at the same direction
+    // (frame = the one asked for).
     for frame in [Frame::Probe, Frame::ThreeJs] {
         let s = Source { frame, ..src() };
         let doc: Value = serde_json::from_str(&export(Format::Gltf, &s)).unwrap();
         let light = &doc["extensions"]["EXT_lights_image_based"]["lights"][0];
         let ic = &light["irradianceCoefficients"];
         let intensity = num(&light["intensity"]);
-        let k = sh9_export::convention::poly_constants();
-        let cs = sh9_export::convention::CS_SIGN;
         let r = frame.from_probe();
         for d in dirs() {
             let df = sh9::frame::mat3_mul_vec(&r, d);
-            let [x, y, z] = df;
-            let mono = [
-                1.0,
-                y,
-                z,
-                x,
-                x * y,
-                y * z,
-                3.0 * z * z - 1.0,
-                x * z,
-                x * x - y * y,
-            ];
             let want = sh9::irradiance(&coeffs(), d);
             for ch in 0..3 {
-                let e: f64 = (0..9)
-                    .map(|i| {
-                        let h = num(&ic[i][ch]) * intensity / PI;
-                        h * cs[i] * sh9::irradiance::a_hat(i) * k[i] / PI * mono[i]
-                    })
-                    .sum();
+                let e = babylon_render_sh(|i| num(&ic[i][ch]) * intensity / PI, df);
                 assert!(close(e, want[ch] / PI), "{frame:?} {d:?} ch{ch}");
             }
         }

@@ -33,4 +33,3 @@ window.renderThree = ({ coefficients, size, distance, fov }) => {
   renderer.dispose();
   return { pixels: Array.from(px), info };
 };
-window.ready = true;
