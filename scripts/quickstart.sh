@@ -3,11 +3,10 @@
 # map (Poly Haven "Royal Esplanade", CC0). Extra arguments go to `sh9 coeffs`.
 #
 # Two builds, so the first result comes early: the light binary (no GPU
-# stack: cargo feature `gpu` off), built in the `quickstart` profile
-# (Cargo.toml: dependencies unoptimised, the math core and the decoders
-# optimised) at target/quickstart/sh9, prints the coefficients; then the
-# full optimised binary (GPU renderer, browser viewer) builds at
-# target/release/sh9.
+# stack: cargo feature `gpu` off) prints the coefficients, then the full
+# binary (GPU renderer, browser viewer) replaces it at target/release/sh9.
+# The second build reuses every artifact of the first (scripts/
+# check-light-build.sh keeps it so) and compiles only the GPU stack.
 # Progress goes to stderr (cargo's own lines), the coefficients to stdout.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,9 +15,9 @@ say "the first build takes minutes: the coefficients come after the light build,
 say "step 1/3: the Rust toolchain"
 bash scripts/setup.d/00-rust.sh
 . "$HOME/.cargo/env" 2>/dev/null || true
-say "step 2/3: building the light sh9 (CPU commands, unoptimised dependencies) for the first result"
-cargo build --profile quickstart -p sh9-cli --no-default-features
-"${CARGO_TARGET_DIR:-target}/quickstart/sh9" coeffs "$@"
+say "step 2/3: building the light sh9 (CPU commands) for the first result"
+cargo build --release -p sh9-cli --no-default-features
+./target/release/sh9 coeffs "$@"
 say "step 3/3: building the full sh9 (adds the GPU renderer: sh9 render, sh9 figures) into target/release/sh9"
 cargo build --release -p sh9-cli
 say "done: target/release/sh9 is the full binary; see the README for what to run next"
