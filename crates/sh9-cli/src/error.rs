@@ -14,6 +14,9 @@ pub enum CliError {
     Usage(String),
     /// Exit 1: the input or the environment is wrong.
     Runtime(String),
+    /// Standard output was closed by its reader (`| head`): stop quietly,
+    /// exit 0, print nothing.
+    BrokenPipe,
 }
 
 impl CliError {
@@ -29,7 +32,12 @@ impl CliError {
         match self {
             CliError::Usage(_) => 2,
             CliError::Runtime(_) => 1,
+            CliError::BrokenPipe => 0,
         }
+    }
+    /// Whether main prints it (everything but a closed pipe).
+    pub fn is_quiet(&self) -> bool {
+        matches!(self, CliError::BrokenPipe)
     }
 }
 
@@ -38,6 +46,7 @@ impl fmt::Display for CliError {
         // One line, always: fold any newline a lower layer produced.
         let msg = match self {
             CliError::Usage(m) | CliError::Runtime(m) => m,
+            CliError::BrokenPipe => "standard output closed",
         };
         write!(f, "{}", msg.replace('\n', " "))
     }

@@ -198,13 +198,22 @@ pub fn project_streamed(
 /// usage error (exit 2) before any work, so `-o in.hdr` never destroys the
 /// input (issue 10). sh9-io decides what "the same file" is.
 pub fn refuse_output_onto_inputs(output: &Path, file: Option<&Path>, env: &EnvArgs) -> Result<()> {
-    let mut inputs: Vec<PathBuf> = env.faces.clone().unwrap_or_default();
-    if let Some(f) = file {
-        inputs.push(f.to_path_buf());
+    let mut inputs: Vec<&Path> = env.faces.iter().flatten().map(PathBuf::as_path).collect();
+    inputs.extend(file);
+    refuse_output_onto(output, &inputs)
+}
+
+/// [`refuse_output_onto_inputs`] for any list of inputs (a folder stands
+/// for the files in it, e.g. six faces). Also refuses an existing output
+/// that is not a regular file (a FIFO, a device).
+pub fn refuse_output_onto(output: &Path, inputs: &[&Path]) -> Result<()> {
+    let mut all: Vec<PathBuf> = Vec::new();
+    for f in inputs {
+        all.push(f.to_path_buf());
         if let Ok(dir) = std::fs::read_dir(f) {
-            inputs.extend(dir.flatten().map(|e| e.path()));
+            all.extend(dir.flatten().map(|e| e.path()));
         }
     }
-    let refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    let refs: Vec<&Path> = all.iter().map(PathBuf::as_path).collect();
     sh9_io::check_output(output, &refs).map_err(|e| CliError::usage(e.to_string()))
 }

@@ -2,6 +2,7 @@
 //! command line. See `sh9 --help` and the README.
 #![forbid(unsafe_code)]
 
+mod batch;
 mod cmd;
 mod coeffs_input;
 mod error;
@@ -11,6 +12,8 @@ mod num;
 mod output;
 mod progress;
 mod server;
+mod signals;
+mod stdout;
 
 use clap::{Parser, Subcommand};
 
@@ -78,6 +81,9 @@ fn main() {
     #[cfg(feature = "gpu")]
     sh9_render::prepare_headless_env();
     let cli = Cli::parse();
+    if !matches!(cli.command, Command::View(_)) {
+        signals::install();
+    }
     let result = match cli.command {
         Command::Coeffs(a) => cmd::coeffs::run(a),
         Command::Bench(a) => cmd::bench::run(a),
@@ -98,7 +104,9 @@ fn main() {
         Command::BenchIrradiance(a) => cmd::bench_irr::run(a),
     };
     if let Err(e) = result {
-        eprintln!("sh9: {e}");
+        if !e.is_quiet() {
+            eprintln!("sh9: {e}");
+        }
         std::process::exit(e.exit_code());
     }
 }

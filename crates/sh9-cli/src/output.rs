@@ -23,6 +23,45 @@ pub fn matrices_json(c: &ShCoeffs) -> Value {
     Value::Array(ms.iter().map(|m| json!(m)).collect())
 }
 
+/// Refuses coefficients, or irradiance matrices made from them, that are
+/// not finite or beyond 32-bit floats (every engine export, shader, GPU
+/// path and map stores f32): the one check before any coefficient output,
+/// so no JSON `null`, zero GLSL export or NaN map comes out (issue 10).
+/// The core's f64 sums of finite f32 pixels cannot overflow; a GPU's f32
+/// sums, or pixels near the f32 limit, can.
+pub fn check_coeffs(name: &str, c: &ShCoeffs, exposure: f64) -> Result<()> {
+    let ms = sh9::matrices(c);
+    let fits = |v: &f64| v.is_finite() && v.abs() <= f64::from(f32::MAX);
+    let bad =
+        c.c.iter()
+            .flatten()
+            .chain(ms.iter().flatten().flatten())
+            .find(|v| !fits(v));
+    match bad {
+        None => Ok(()),
+        Some(v) => {
+            let cause = if exposure != 1.0 {
+                format!("--exposure {exposure} makes the sums overflow")
+            } else {
+                "the pixel sums overflow".to_owned()
+            };
+            Err(CliError::runtime(format!(
+                "{name}: a coefficient or irradiance-matrix value is {}, beyond 32-bit floats: {cause}",
+                crate::num::sig(*v, 3)
+            )))
+        }
+    }
+}
+
+/// The nine coefficients of a loaded map (probe frame), checked by
+/// [`check_coeffs`].
+pub fn project(input: &crate::input::EnvInput, exposure: f64) -> Result<ShCoeffs> {
+    let c = sh9::project(&input.view(), &input.layout)
+        .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
+    check_coeffs(&input.name, &c, exposure)?;
+    Ok(c)
+}
+
 /// The paper-style rows of the nine coefficients and the three 4x4
 /// irradiance matrices: the body of every coefficients table.
 pub fn coeffs_table(c: &ShCoeffs) -> String {

@@ -555,8 +555,8 @@ fn help_starts_with_examples() {
 #[test]
 fn ctrl_c_stops_the_exact_sum_and_writes_nothing() {
     // A brute-force job of 8192 x 1.1M texel pairs (tens of seconds in a
-    // test build), interrupted after 2 s with SIGINT: the sum stops within
-    // one task, the command exits 1 saying so, and no file (output or
+    // test build), interrupted after 2 s with SIGINT: the process ends
+    // at once, the command exits 130 saying so, and no file (output or
     // temporary) is left.
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("exact.exr");
@@ -578,8 +578,11 @@ fn ctrl_c_stops_the_exact_sum_and_writes_nothing() {
     assert!(killed.success());
     let o = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{stderr}");
-    assert!(stderr.contains("interrupted"), "{stderr}");
+    assert_eq!(o.status.code(), Some(130), "{stderr}");
+    assert!(
+        stderr.contains("interrupted; nothing was written"),
+        "{stderr}"
+    );
     assert!(stray_files(d.path(), &[]).is_empty());
 }
 

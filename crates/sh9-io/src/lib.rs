@@ -35,6 +35,8 @@ mod load;
 mod pfm;
 mod save;
 mod validate;
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+mod walk;
 
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 mod atomic;
@@ -50,7 +52,9 @@ pub use crate::error::IoError;
 pub use crate::format::Format;
 pub use crate::image::Image;
 pub use crate::load::{load_bytes, load_bytes_with, Loaded};
-pub use crate::save::{encode, encode_rgba8_png, encode_rgba_f32_exr, output_format, SaveOptions};
+pub use crate::save::{
+    check_finite_samples, encode, encode_rgba8_png, encode_rgba_f32_exr, output_format, SaveOptions,
+};
 pub use crate::validate::{check_pixels, sanitize, Limits, PixelReport, MAX_PIXELS};
 
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
@@ -63,3 +67,5 @@ pub use crate::load::{load, load_with};
 pub use crate::save::{save, save_rgba8_png, save_rgba_f32_exr};
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 pub use crate::special::{check_output, file_identity, read_regular, special_kind};
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+pub use crate::walk::{walk_maps, WalkItem};

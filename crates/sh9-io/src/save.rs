@@ -50,6 +50,33 @@ fn check_image(img: &Image, file: &str) -> Result<(), IoError> {
     Ok(())
 }
 
+/// Refuses a NaN or infinite sample in an image about to be written as
+/// `file` (`channels` samples per pixel, `width` pixels per row): names the
+/// count and the first pixel. Encoders write any float (tests make NaN
+/// files with them); a front end calls this before writing a result, so
+/// no output map of sh9 holds one (issue 10).
+pub fn check_finite_samples(
+    file: &str,
+    data: &[f32],
+    channels: usize,
+    width: usize,
+) -> Result<(), IoError> {
+    let bad = data.iter().filter(|v| !v.is_finite()).count();
+    let Some(k) = data.iter().position(|v| !v.is_finite()) else {
+        return Ok(());
+    };
+    let px = k / channels;
+    Err(IoError::write(
+        file,
+        format!(
+            "{bad} samples are not finite (first {} at pixel x={} y={}): the values overflow 32-bit floats",
+            data[k],
+            px % width.max(1),
+            px / width.max(1)
+        ),
+    ))
+}
+
 /// Exposure, tone mapping and sRGB encoding to interleaved 8-bit RGB.
 fn to_srgb8(img: &Image, opts: &SaveOptions) -> Vec<u8> {
     let e = opts.exposure;

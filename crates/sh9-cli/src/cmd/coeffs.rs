@@ -4,10 +4,8 @@ use crate::error::{CliError, Result};
 use crate::input::{load_env, EnvArgs, EnvInput};
 use crate::output;
 use clap::Args;
-use rayon::prelude::*;
 use serde_json::{json, Map, Value};
 use sh9::{Frame, ShCoeffs};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 const EXAMPLES: &str = "Examples:
@@ -112,7 +110,7 @@ pub fn compute(
         None => sh9::projection::project_detailed(&input.view(), &input.layout)
             .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?,
     };
-    Ok(from_projection(input, p, frame, exposure, gpu))
+    from_projection(input, p, frame, exposure, gpu)
 }
 
 /// Loads and projects one map. On the CPU for the nine coefficients the
@@ -126,13 +124,7 @@ fn load_and_compute(
 ) -> Result<CoeffsResult> {
     if gpu.is_none() && args.bands == 3 {
         let (input, p) = crate::input::project_streamed(path, &args.env)?;
-        return Ok(from_projection(
-            input,
-            p,
-            args.frame,
-            args.env.exposure,
-            None,
-        ));
+        return from_projection(input, p, args.frame, args.env.exposure, None);
     }
     load_env(path, &args.env).and_then(|i| compute(i, args.frame, args.env.exposure, gpu))
 }
@@ -143,9 +135,11 @@ fn from_projection(
     frame: Frame,
     exposure: f64,
     gpu: Option<&crate::cmd::coeffs_gpu::GpuContext>,
-) -> CoeffsResult {
+) -> Result<CoeffsResult> {
+    // Every coefficient output starts here: none is non-finite (issue 10).
+    output::check_coeffs(&input.name, &p.coeffs, exposure)?;
     let coeffs = sh9::frame::convert(&p.coeffs, Frame::Probe, frame);
-    CoeffsResult {
+    Ok(CoeffsResult {
         input,
         coeffs,
         frame,
@@ -155,7 +149,7 @@ fn from_projection(
         gpu: gpu.map(|g| g.json_field()),
         bands: 3,
         high: None,
-    }
+    })
 }
 
 /// The JSON document of one result (schema sh9.coeffs/1).
@@ -243,44 +237,181 @@ fn with_bands(mut r: CoeffsResult, args: &CoeffsArgs) -> Result<CoeffsResult> {
     Ok(r)
 }
 
-/// Image files under `dir`, sorted, recursively.
-fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
-    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(|e| CliError::runtime(format!("{}: cannot list directory: {e}", dir.display())))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            walk(&p, out)?;
-        } else if sh9_io::Format::from_extension(&p).is_some() {
-            out.push(p);
+/// One entry of a batch, in output order.
+enum Job {
+    /// A map to load: a path, or the embedded default.
+    Load(Option<PathBuf>),
+    /// An entry of a walk that cannot be read (a FIFO named `x.hdr`): an
+    /// error line, and the batch goes on.
+    Refused(String, String),
+    /// A folder reached again through a link: a warning, no line.
+    Note(String),
+}
+
+/// The jobs the command line names: with `--jsonl` each directory is
+/// walked by `sh9_io::walk_maps` (the one walk: sorted, no folder twice, a
+/// faces folder as one map, special files refused).
+fn jobs(args: &CoeffsArgs) -> Vec<Job> {
+    let mut jobs = Vec::new();
+    if args.files.is_empty() {
+        jobs.push(Job::Load(None));
+    }
+    for f in &args.files {
+        if !(args.jsonl && f.is_dir() && args.env.faces.is_none()) {
+            jobs.push(Job::Load(Some(f.clone())));
+            continue;
+        }
+        for item in sh9_io::walk_maps(f) {
+            jobs.push(match item {
+                sh9_io::WalkItem::Refused(p, e) => {
+                    Job::Refused(p.display().to_string(), CliError::from(e).to_string())
+                }
+                sh9_io::WalkItem::Revisited { path, first } => Job::Note(format!(
+                    "{}: skipped, the folder {} reached again through a link",
+                    path.display(),
+                    first.display()
+                )),
+                other => match other.input() {
+                    Some(p) => Job::Load(Some(p.to_path_buf())),
+                    None => continue,
+                },
+            });
         }
     }
-    Ok(())
+    jobs
+}
+
+/// What one input gives, formatted: small, so many can wait for their turn.
+enum Body {
+    /// Written as is (an export, a JSON line, a table).
+    Text(String),
+    /// An element of the `--json` array.
+    Doc(Value),
+    /// A table (blank line between tables).
+    Table(String),
+}
+
+struct Done {
+    warnings: Vec<String>,
+    body: Body,
+}
+
+/// The whole work of one input: load, project, shape, format. The image is
+/// dropped here, so only the text waits for its turn.
+fn process(
+    p: Option<&Path>,
+    args: &CoeffsArgs,
+    gpu: Option<&crate::cmd::coeffs_gpu::GpuContext>,
+) -> Result<Done> {
+    let r = load_and_compute(p, args, gpu)
+        .and_then(|r| crate::cmd::export::shape_result(r, &args.shape))
+        .and_then(|r| with_bands(r, args))?;
+    let mut warnings = r.input.warnings.clone();
+    warnings.extend(crate::cmd::export::ringing_warning(
+        &r.input.name,
+        &r.shaping,
+    ));
+    let body = if let Some(text) = crate::cmd::export::export_of(&r, &args.shape) {
+        Body::Text(text)
+    } else if args.jsonl {
+        Body::Text(format!("{}\n", Value::Object(document(&r))))
+    } else if args.json {
+        Body::Doc(Value::Object(document(&r)))
+    } else {
+        Body::Table(table(&r))
+    };
+    Ok(Done { warnings, body })
+}
+
+/// Writes the results in order as they come, and counts the failures.
+struct Sink {
+    jsonl: bool,
+    json: bool,
+    inputs: usize,
+    written: usize,
+    failed: usize,
+    first_err: Option<CliError>,
+    docs: Vec<Value>,
+}
+
+impl Sink {
+    fn emit(&mut self, name: &str, r: Result<Done>) -> Result<()> {
+        let done = match r {
+            Ok(d) => d,
+            Err(e) => return self.fail(name, e),
+        };
+        for w in &done.warnings {
+            eprintln!("warning: {w}");
+        }
+        match done.body {
+            Body::Text(t) => crate::stdout::write(&t)?,
+            Body::Doc(v) => self.docs.push(v),
+            Body::Table(t) => {
+                let sep = if self.written + self.failed > 0 {
+                    "\n"
+                } else {
+                    ""
+                };
+                crate::stdout::write(&format!("{sep}{t}\n"))?;
+            }
+        }
+        self.written += 1;
+        Ok(())
+    }
+
+    fn fail(&mut self, name: &str, e: CliError) -> Result<()> {
+        self.failed += 1;
+        if self.jsonl {
+            let line = json!({"schema": output::SCHEMA, "input": name, "error": e.to_string()});
+            crate::stdout::line(&line.to_string())?;
+        }
+        // A single input's error is printed once, by main.
+        if self.inputs > 1 {
+            eprintln!("error: {e}");
+        }
+        self.first_err.get_or_insert(e);
+        Ok(())
+    }
+
+    fn finish(mut self) -> Result<()> {
+        // A single input that failed leaves stdout empty (no `[]`).
+        if self.json && !(self.inputs == 1 && self.failed == 1) {
+            let v = if self.docs.len() == 1 && self.inputs == 1 {
+                self.docs.pop().unwrap_or_default()
+            } else {
+                Value::Array(std::mem::take(&mut self.docs))
+            };
+            crate::stdout::line(&serde_json::to_string_pretty(&v).unwrap_or_default())?;
+        }
+        match self.first_err {
+            None => Ok(()),
+            Some(e) if self.inputs == 1 => Err(e),
+            Some(_) => Err(CliError::Runtime(format!(
+                "{} of {} inputs failed",
+                self.failed, self.inputs
+            ))),
+        }
+    }
+}
+
+fn job_name(j: &Job) -> String {
+    match j {
+        Job::Load(Some(p)) => p.display().to_string(),
+        Job::Load(None) => crate::input::embedded_name(),
+        Job::Refused(n, _) | Job::Note(n) => n.clone(),
+    }
 }
 
 pub fn run(args: CoeffsArgs) -> Result<()> {
     let args = crate::cmd::export::resolve_format(args)?;
     crate::cmd::bands::check_format(args.bands, crate::cmd::export::export_name(&args.shape))?;
-    let mut inputs: Vec<Option<PathBuf>> = Vec::new();
-    if args.files.is_empty() {
-        inputs.push(None);
-    }
-    for f in &args.files {
-        if args.jsonl && f.is_dir() && args.env.faces.is_none() {
-            let mut found = Vec::new();
-            walk(f, &mut found)?;
-            inputs.extend(found.into_iter().map(Some));
-        } else {
-            inputs.push(Some(f.clone()));
-        }
-    }
     if args.env.faces.is_some() && !args.files.is_empty() {
         return Err(CliError::usage("give either FILE... or --faces, not both"));
     }
+    let jobs = jobs(&args);
+    let inputs = jobs.iter().filter(|j| !matches!(j, Job::Note(_))).count();
     let show =
-        args.progress || (inputs.len() > 1 && std::io::IsTerminal::is_terminal(&std::io::stderr()));
+        args.progress || (inputs > 1 && std::io::IsTerminal::is_terminal(&std::io::stderr()));
     let gpu = if args.gpu {
         Some(crate::cmd::coeffs_gpu::GpuContext::open(
             args.adapter.as_deref(),
@@ -288,92 +419,44 @@ pub fn run(args: CoeffsArgs) -> Result<()> {
     } else {
         None
     };
-    let bar = crate::progress::bar(inputs.len() as u64, "projecting", show);
-    let results: Vec<Result<CoeffsResult>> = inputs
-        .par_iter()
-        .map(|p| {
-            let r = load_and_compute(p.as_deref(), &args, gpu.as_ref())
-                .and_then(|r| crate::cmd::export::shape_result(r, &args.shape))
-                .and_then(|r| with_bands(r, &args));
-            bar.inc(1);
-            r
-        })
-        .collect();
+    let bar = crate::progress::bar(inputs as u64, "projecting", show);
+    let mut sink = Sink {
+        jsonl: args.jsonl,
+        json: args.json,
+        inputs,
+        written: 0,
+        failed: 0,
+        first_err: None,
+        docs: Vec::new(),
+    };
+    let work = |j: &Job| match j {
+        Job::Load(p) => Some(process(p.as_deref(), &args, gpu.as_ref())),
+        Job::Refused(_, e) => Some(Err(CliError::runtime(e))),
+        Job::Note(_) => None,
+    };
+    let panicked = |i: usize| {
+        Some(Err(CliError::runtime(format!(
+            "{}: internal error (a bug in sh9; please report it)",
+            job_name(&jobs[i])
+        ))))
+    };
+    let mut k = 0usize;
+    let streamed =
+        crate::batch::ordered_parallel(&jobs, rayon::current_num_threads(), work, panicked, |r| {
+            let j = &jobs[k];
+            k += 1;
+            match r {
+                None => {
+                    eprintln!("warning: {}", job_name(j));
+                    Ok(())
+                }
+                Some(r) => {
+                    bar.inc(1);
+                    sink.emit(&job_name(j), r)
+                }
+            }
+        });
     bar.finish_and_clear();
-
-    let stdout = std::io::stdout();
-    let mut out = stdout.lock();
-    let mut failed = 0usize;
-    let mut first_err = None;
-    let mut docs = Vec::new();
-    for (p, r) in inputs.iter().zip(results) {
-        match r {
-            Ok(r) => {
-                for w in &r.input.warnings {
-                    eprintln!("warning: {w}");
-                }
-                if let Some(w) = crate::cmd::export::ringing_warning(&r.input.name, &r.shaping) {
-                    eprintln!("warning: {w}");
-                }
-                if let Some(text) = crate::cmd::export::export_of(&r, &args.shape) {
-                    let _ = write!(out, "{text}");
-                    continue;
-                }
-                if args.jsonl {
-                    let _ = writeln!(out, "{}", Value::Object(document(&r)));
-                } else if args.json {
-                    docs.push(Value::Object(document(&r)));
-                } else {
-                    if failed + docs.len() > 0 || !docs.is_empty() {
-                        let _ = writeln!(out);
-                    }
-                    let _ = writeln!(out, "{}", table(&r));
-                    docs.push(Value::Null);
-                }
-            }
-            Err(e) => {
-                failed += 1;
-                let name = p
-                    .as_ref()
-                    .map(|p| p.display().to_string())
-                    .unwrap_or_else(crate::input::embedded_name);
-                if args.jsonl {
-                    let _ = writeln!(
-                        out,
-                        "{}",
-                        json!({"schema": output::SCHEMA, "input": name, "error": e.to_string()})
-                    );
-                }
-                // A single input's error is printed once, by main.
-                if inputs.len() > 1 {
-                    eprintln!("error: {e}");
-                }
-                if first_err.is_none() {
-                    first_err = Some(e);
-                }
-            }
-        }
-    }
-    // A single input that failed leaves stdout empty (no `[]`).
-    if args.json && !(inputs.len() == 1 && failed == 1) {
-        let v = if docs.len() == 1 && inputs.len() == 1 {
-            docs.pop().unwrap()
-        } else {
-            Value::Array(docs)
-        };
-        let _ = writeln!(
-            out,
-            "{}",
-            serde_json::to_string_pretty(&v).unwrap_or_default()
-        );
-    }
-    let _ = out.flush();
-    match first_err {
-        None => Ok(()),
-        Some(e) if inputs.len() == 1 => Err(e),
-        Some(_) => Err(CliError::Runtime(format!(
-            "{failed} of {} inputs failed",
-            inputs.len()
-        ))),
-    }
+    streamed?;
+    sink.finish()
 }

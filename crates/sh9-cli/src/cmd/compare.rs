@@ -13,7 +13,6 @@ use sh9::irrmap::{self, Quantity};
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
 use sh9::metrics::{self, ErrorReport, ErrorStats, CHANNELS};
 use sh9::{Frame, ShCoeffs};
-use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -108,8 +107,7 @@ pub fn compare(
 ) -> Result<Comparison> {
     irr::check_budget(&out, irr::input_texels(&input), force)?;
     let t0 = Instant::now();
-    let coeffs = sh9::project(&input.view(), &input.layout)
-        .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
+    let coeffs = crate::output::project(&input, exposure)?;
     let projection_s = t0.elapsed().as_secs_f64();
     // The timed SH map is the f32 image `sh9 irradiance` writes; the f64
     // values compared below are the same polynomial (tests/irr_map.rs).
@@ -369,27 +367,16 @@ pub fn run(args: Args) -> Result<()> {
     )?;
     if let Some(f) = &args.figure {
         let canvas = crate::figure::compare_figure(&c);
-        if irr::interrupted() {
-            return Err(CliError::runtime(
-                "interrupted (Ctrl-C); nothing was written",
-            ));
-        }
         sh9_io::save_rgba8_png(f, canvas.width, canvas.height, &canvas.rgba)?;
     }
-    // A closed pipe (`| head`) is not an error worth a panic.
-    let mut out = std::io::stdout().lock();
     if args.json {
         let v = Value::Object(document(&c));
-        let _ = writeln!(
-            out,
-            "{}",
-            serde_json::to_string_pretty(&v).unwrap_or_default()
-        );
+        crate::stdout::line(&serde_json::to_string_pretty(&v).unwrap_or_default())
     } else {
-        let _ = writeln!(out, "{}", table(&c));
+        let mut text = table(&c);
         if let Some(f) = &args.figure {
-            let _ = writeln!(out, "wrote {}", f.display());
+            text += &format!("\nwrote {}", f.display());
         }
+        crate::stdout::line(&text)
     }
-    Ok(())
 }

@@ -6,7 +6,7 @@ use crate::input::EnvArgs;
 use clap::{Args, ValueEnum};
 use serde_json::json;
 use sh9::Frame;
-use std::io::{BufRead, Write};
+use std::io::BufRead;
 use std::path::PathBuf;
 
 const EXAMPLES: &str = "Examples:
@@ -129,21 +129,20 @@ pub fn run(a: EvalArgs) -> Result<()> {
         (Quantity::Irradiance, _, _) => sh9::irradiance(&c, d),
         (Quantity::Radiance, _, _) => c.radiance(d),
     };
-    let mut out = std::io::stdout().lock();
+    let mut text = String::new();
     if a.json {
         let v: Vec<_> = dirs
             .iter()
             .map(|d| json!({"dir": d, "value": eval(*d)}))
             .collect();
-        let _ = writeln!(out, "{}", serde_json::to_string(&v).unwrap_or_default());
+        text = serde_json::to_string(&v).unwrap_or_default() + "\n";
     } else {
         for d in &dirs {
             let e = eval(*d);
             // The shortest decimal that reads back as the same f64 (Rust's
             // Display): exact for scripts, short for people (README).
-            let _ = writeln!(out, "{} {} {}", e[0], e[1], e[2]);
+            text += &format!("{} {} {}\n", e[0], e[1], e[2]);
         }
     }
-    let _ = out.flush();
-    Ok(())
+    crate::stdout::write(&text)
 }

@@ -10,7 +10,6 @@ use sh9::ringing::{min_irradiance, Minimum};
 use sh9::window::{self, Window};
 use sh9::{Frame, ShCoeffs};
 use sh9_export::Format;
-use std::io::Write;
 use std::path::PathBuf;
 
 const EXAMPLES: &str = "Examples:
@@ -411,11 +410,7 @@ pub fn run(a: ExportArgs) -> Result<()> {
                     reason: e.to_string(),
                 })
         })?,
-        None => {
-            let mut out = std::io::stdout().lock();
-            let _ = out.write_all(body.as_bytes());
-            let _ = out.flush();
-        }
+        None => crate::stdout::write(&body)?,
     }
     Ok(())
 }

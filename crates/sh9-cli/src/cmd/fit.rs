@@ -337,6 +337,5 @@ pub fn run(a: FitArgs) -> Result<()> {
         let canvas = crate::figure::fit::fit_figure(&report);
         sh9_io::save_rgba8_png(f, canvas.width, canvas.height, &canvas.rgba)?;
     }
-    fit_output::print(&report, form);
-    Ok(())
+    fit_output::print(&report, form)
 }

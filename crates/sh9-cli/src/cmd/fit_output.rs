@@ -8,7 +8,6 @@ use crate::output;
 use serde_json::{json, Map, Value};
 use sh9::fit::{Albedo, Circle, Fit, FitOptions, PixelPolicy, SampleSet, SphereCamera};
 use sh9::{basis, Frame};
-use std::io::Write;
 
 /// Where the normals came from.
 pub enum Source {
@@ -194,7 +193,7 @@ pub fn table(r: &FitReport, sh: &Shaping) -> String {
 }
 
 /// Prints the chosen form on stdout.
-pub fn print(r: &FitReport, form: OutForm) {
+pub fn print(r: &FitReport, form: OutForm) -> crate::error::Result<()> {
     let sh = Shaping {
         min: Some(sh9::ringing::min_irradiance(&r.fit.coeffs)),
         ..Default::default()
@@ -216,7 +215,5 @@ pub fn print(r: &FitReport, form: OutForm) {
         }
         OutForm::Table => table(r, &sh) + "\n",
     };
-    let mut out = std::io::stdout().lock();
-    let _ = out.write_all(text.as_bytes());
-    let _ = out.flush();
+    crate::stdout::write(&text)
 }

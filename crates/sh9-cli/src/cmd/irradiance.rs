@@ -11,9 +11,7 @@ use sh9::irrmap::{self, Quantity};
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
 use sh9::reference::{self, Cancelled, Texels};
 use sh9_io::{Image, SaveOptions, ToneMap};
-use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 const EXAMPLES: &str = "Examples:
@@ -170,32 +168,6 @@ pub fn output_format(path: &Path) -> Result<sh9_io::Format> {
     sh9_io::output_format(path).map_err(|e| CliError::usage(e.to_string()))
 }
 
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-/// From here on, Ctrl-C sets a flag that long work polls (it then stops and
-/// nothing is written); a second Ctrl-C exits at once.
-pub fn watch_interrupt() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        // Another handler may already be installed: then Ctrl-C keeps its
-        // default meaning, and outputs are still never half-written
-        // (temporary file + rename).
-        let _ = ctrlc::set_handler(|| {
-            if INTERRUPTED.swap(true, Ordering::SeqCst) {
-                std::process::exit(130);
-            }
-        });
-    });
-}
-
-pub fn interrupted() -> bool {
-    INTERRUPTED.load(Ordering::SeqCst)
-}
-
-fn interrupted_error() -> CliError {
-    CliError::runtime("interrupted (Ctrl-C); nothing was written")
-}
-
 /// The brute-force map and its timings.
 pub struct BruteForce {
     /// E per output texel, row major (zero where the layout has none).
@@ -208,9 +180,8 @@ pub struct BruteForce {
 }
 
 /// Runs the brute-force sum of `input` for the texels of `out`, with a
-/// progress bar when `show`, stopping on Ctrl-C.
+/// progress bar when `show` (Ctrl-C ends the process: crate::signals).
 pub fn brute_force(input: &EnvInput, out: &EnvLayout, show: bool) -> Result<BruteForce> {
-    watch_interrupt();
     let t0 = Instant::now();
     let texels = Texels::<f32>::from_image(&input.view(), &input.layout)
         .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
@@ -220,7 +191,7 @@ pub fn brute_force(input: &EnvInput, out: &EnvLayout, show: bool) -> Result<Brut
     let t1 = Instant::now();
     let r = reference::reference_map_with(&texels, out, &|k| {
         bar.inc(k as u64);
-        !interrupted()
+        true
     });
     let sum_s = t1.elapsed().as_secs_f64();
     bar.finish_and_clear();
@@ -231,7 +202,8 @@ pub fn brute_force(input: &EnvInput, out: &EnvLayout, show: bool) -> Result<Brut
             setup_s,
             sum_s,
         }),
-        Err(Cancelled) => Err(interrupted_error()),
+        // Never asked for: the callback always goes on.
+        Err(Cancelled) => Err(CliError::runtime("the exact sum was cancelled")),
     }
 }
 
@@ -268,6 +240,8 @@ fn save_map(path: &Path, out: &EnvLayout, data: Vec<f32>, preview: PreviewExposu
             }
         }
     };
+    // No NaN/Inf map is ever written (issue 10).
+    sh9_io::check_finite_samples(&path.display().to_string(), &data, 3, out.width())?;
     let img = Image::from_data(out.width(), out.height(), data)
         .ok_or_else(|| CliError::runtime("internal error: map buffer has the wrong size"))?;
     let opts = SaveOptions {
@@ -297,8 +271,7 @@ pub fn run(args: Args) -> Result<()> {
     let t0 = Instant::now();
     let data: Vec<f32> = match args.method {
         Method::Sh => {
-            let c = sh9::project(&input.view(), &input.layout)
-                .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
+            let c = crate::output::project(&input, args.env.exposure)?;
             irrmap::irradiance_image(&c, &out, args.quantity)
         }
         Method::Brute => {
@@ -311,13 +284,8 @@ pub fn run(args: Args) -> Result<()> {
         }
     };
     let secs = t0.elapsed().as_secs_f64();
-    if interrupted() {
-        return Err(interrupted_error());
-    }
     save_map(&args.output, &out, data, args.preview_exposure)?;
-    // A closed pipe (`| head`) is not an error worth a panic.
-    let _ = writeln!(
-        std::io::stdout().lock(),
+    crate::stdout::line(&format!(
         "wrote {}: {} {}x{} {} ({}) of {}, {}, {:.3} s",
         args.output.display(),
         out.kind().name(),
@@ -335,6 +303,5 @@ pub fn run(args: Args) -> Result<()> {
             Method::Brute => "by the exact sum over every input texel",
         },
         secs
-    );
-    Ok(())
+    ))
 }

@@ -10,7 +10,7 @@ use sh9_render::{
     AdapterChoice, Background, EnvMap, Gpu, GpuOptions, Lighting, OrbitCamera, RenderSettings,
     Renderer, Shape, ToneMap,
 };
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 const EXAMPLES: &str = "Examples:
@@ -236,10 +236,8 @@ fn list() -> Result<()> {
     if adapters.is_empty() {
         return Err(runtime(sh9_render::RenderError::NoAdapter));
     }
-    for a in adapters {
-        println!("{a}");
-    }
-    Ok(())
+    let text: String = adapters.iter().map(|a| format!("{a}\n")).collect();
+    crate::stdout::write(&text)
 }
 
 fn load_env_map(path: &Option<PathBuf>, a: &RenderArgs) -> Result<EnvInput> {
@@ -283,8 +281,7 @@ pub fn prepare_lighting(a: &RenderArgs) -> Result<Prepared> {
         let e = env
             .as_ref()
             .expect("an environment is loaded when no --coeffs/--only");
-        sh9::project(&e.view(), &e.layout)
-            .map_err(|m| CliError::runtime(format!("{}: {m}", e.name)))?
+        crate::output::project(e, 1.0)?
     };
     for (i, v) in &a.set {
         coeffs.c[*i] = *v;
@@ -312,6 +309,13 @@ pub fn run(a: RenderArgs) -> Result<()> {
         .clone()
         .ok_or_else(|| CliError::usage("give the output image with -o FILE"))?;
     let kind = sh9_render::output_kind_for(&output).map_err(|e| CliError::usage(e.to_string()))?;
+    // Before any work: -o must not be the map, the coefficients, the mesh
+    // or the texture (issue 10); exit 2.
+    let inputs: Vec<&Path> = [&a.env, &a.coeffs, &a.mesh, &a.texture]
+        .into_iter()
+        .filter_map(|p| p.as_deref())
+        .collect();
+    crate::input::refuse_output_onto(&output, &inputs)?;
     for (flag, v) in [
         ("--yaw", a.yaw),
         ("--pitch", a.pitch),
@@ -388,6 +392,14 @@ pub fn run(a: RenderArgs) -> Result<()> {
     };
     for w in &scene.warnings {
         eprintln!("warning: {w}");
+    }
+    if let Some(m) = &a.mesh {
+        // The textures the mesh names (relative to its folder), known only
+        // now: -o onto one is refused before the GPU starts (exit 2).
+        let dir = m.parent().unwrap_or(Path::new("."));
+        let textures: Vec<PathBuf> = scene.textures.iter().map(|t| dir.join(&t.name)).collect();
+        let refs: Vec<&Path> = textures.iter().map(PathBuf::as_path).collect();
+        crate::input::refuse_output_onto(&output, &refs)?;
     }
 
     let gpu = Gpu::new(&GpuOptions {

@@ -1,0 +1,138 @@
+//! Many inputs, streamed: each worker thread takes the next input, does the
+//! whole work of it (decode, project, format) and hands over only the small
+//! result, which is written as soon as it and every result before it are
+//! done. At most one decoded image per worker is alive at a time, so memory
+//! is bounded by the thread count, not by the batch (issue 10, item 7).
+
+use crate::error::Result;
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::mpsc;
+
+/// Runs `work` on every item on `threads` worker threads (the projection
+/// inside may still use the whole rayon pool) and gives the results to
+/// `emit` in item order, each as soon as it and those before it are done.
+/// An error of `emit` (standard output failed) stops the workers after the
+/// item each is on and is returned. A panic in `work` is given to `emit` as
+/// `on_panic(index)`, so one bad input never takes the others with it.
+pub fn ordered_parallel<T: Sync, R: Send>(
+    items: &[T],
+    threads: usize,
+    work: impl Fn(&T) -> R + Sync,
+    on_panic: impl Fn(usize) -> R + Sync,
+    mut emit: impl FnMut(R) -> Result<()>,
+) -> Result<()> {
+    let next = AtomicUsize::new(0);
+    let stop = AtomicBool::new(false);
+    let (tx, rx) = mpsc::channel::<(usize, R)>();
+    std::thread::scope(|s| {
+        for _ in 0..threads.clamp(1, items.len().max(1)) {
+            let tx = tx.clone();
+            let (next, stop, work, on_panic) = (&next, &stop, &work, &on_panic);
+            s.spawn(move || loop {
+                let i = next.fetch_add(1, Ordering::SeqCst);
+                if i >= items.len() || stop.load(Ordering::SeqCst) {
+                    break;
+                }
+                let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(&items[i])))
+                    .unwrap_or_else(|_| on_panic(i));
+                if tx.send((i, r)).is_err() {
+                    break;
+                }
+            });
+        }
+        drop(tx);
+        // Results that arrived before an earlier one: small (text), and
+        // at most `items.len()` of them.
+        let mut pending = BTreeMap::new();
+        let mut want = 0usize;
+        let mut result = Ok(());
+        for (i, r) in rx {
+            pending.insert(i, r);
+            while let Some(r) = pending.remove(&want) {
+                want += 1;
+                if result.is_ok() {
+                    result = emit(r);
+                    if result.is_err() {
+                        stop.store(true, Ordering::SeqCst);
+                    }
+                }
+            }
+        }
+        result
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn results_come_in_item_order_on_any_thread_count() {
+        let items: Vec<u64> = (0..50).collect();
+        for threads in [1, 2, 7] {
+            let mut got = Vec::new();
+            ordered_parallel(
+                &items,
+                threads,
+                |&i| {
+                    // Later items finish first: the order must come from
+                    // the reordering, not from the timing.
+                    std::thread::sleep(std::time::Duration::from_micros(50 * (50 - i)));
+                    i * i
+                },
+                |_| u64::MAX,
+                |r| {
+                    got.push(r);
+                    Ok(())
+                },
+            )
+            .unwrap();
+            let want: Vec<u64> = items.iter().map(|i| i * i).collect();
+            assert_eq!(got, want, "{threads} threads");
+        }
+    }
+
+    #[test]
+    fn a_panicking_item_is_reported_and_the_others_go_on() {
+        let items: Vec<u32> = (0..5).collect();
+        let mut got = Vec::new();
+        let hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        ordered_parallel(
+            &items,
+            2,
+            |&i| {
+                assert_ne!(i, 2, "bad item");
+                i as i64
+            },
+            |i| -(i as i64),
+            |r| {
+                got.push(r);
+                Ok(())
+            },
+        )
+        .unwrap();
+        std::panic::set_hook(hook);
+        assert_eq!(got, vec![0, 1, -2, 3, 4]);
+    }
+
+    #[test]
+    fn an_emit_error_stops_the_batch() {
+        let items: Vec<u32> = (0..1000).collect();
+        let done = AtomicUsize::new(0);
+        let r = ordered_parallel(
+            &items,
+            2,
+            |_| {
+                std::thread::sleep(std::time::Duration::from_millis(1));
+                done.fetch_add(1, Ordering::SeqCst)
+            },
+            |_| 0,
+            |_| Err(crate::error::CliError::runtime("stdout failed")),
+        );
+        assert!(r.is_err());
+        // Stopped long before the end (each worker finishes its own item).
+        assert!(done.load(Ordering::SeqCst) < 1000);
+    }
+}
