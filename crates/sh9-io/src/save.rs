@@ -55,6 +55,10 @@ fn check_image(img: &Image, file: &str) -> Result<(), IoError> {
 /// count and the first pixel. Encoders write any float (tests make NaN
 /// files with them); a front end calls this before writing a result, so
 /// no output map of sh9 holds one (issue 10).
+///
+/// # Errors
+///
+/// [`IoError::Write`] naming `file` when a sample is NaN or infinite.
 pub fn check_finite_samples(
     file: &str,
     data: &[f32],

@@ -35,7 +35,12 @@ pub enum WalkItem {
     Refused(PathBuf, IoError),
     /// A folder reached again through a link (`path`), already walked as
     /// `first`; skipped.
-    Revisited { path: PathBuf, first: PathBuf },
+    Revisited {
+        /// The path the folder was reached at again.
+        path: PathBuf,
+        /// The path it was walked at first.
+        first: PathBuf,
+    },
 }
 
 impl WalkItem {
@@ -54,7 +59,8 @@ type Identity = (u64, u64);
 type Identity = PathBuf;
 
 /// Walks `root` (see the module comment). `root` itself may be a faces
-/// folder (one item) or a file (itself, whatever its extension).
+/// folder (one item) or a file (itself, whatever its extension). Never
+/// fails: what cannot be read is a [`WalkItem::Refused`] in its place.
 pub fn walk_maps(root: &Path) -> Vec<WalkItem> {
     let mut items = Vec::new();
     // Every folder walked, by identity, with the path it was first seen at.
