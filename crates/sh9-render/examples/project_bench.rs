@@ -1,9 +1,14 @@
 //! GPU projection vs the CPU core, in the same run, and the per-frame cost
-//! of dynamic against static lighting. Wall time around a fenced
-//! submission (submit + wait), median of repeated runs; the adapter and
-//! the load average are printed with every figure.
+//! of dynamic against static lighting. Median of repeated runs; the
+//! adapter, its timer and the load average are printed with every figure.
 //!
-//! `cargo run --release -p sh9-render --example project_bench`
+//! GPU time is measured two ways: the projection pass's own duration from
+//! timestamp queries (`Features::TIMESTAMP_QUERY`, where the adapter has
+//! it), and the wall time around a fenced submission (submit, then wait
+//! for the queue to be idle), which every adapter has and which includes
+//! the submission and the wait.
+//!
+//! `bash benchmarks/gpu/run.sh` (a release build of this example).
 
 use sh9::layout::{EnvLayout, LayoutKind};
 use sh9_render::dynamic::{DynamicLighting, EnvFrame};
@@ -11,17 +16,22 @@ use sh9_render::project::{EnvFormat, GpuEnvMap, GpuProjector, ProjectionPlan};
 use sh9_render::*;
 use std::time::Instant;
 
+fn median(mut t: Vec<f64>) -> f64 {
+    t.sort_by(f64::total_cmp);
+    t[t.len() / 2]
+}
+
 fn median_ms(reps: usize, mut f: impl FnMut()) -> f64 {
     f();
-    let mut t: Vec<f64> = (0..reps)
-        .map(|_| {
-            let s = Instant::now();
-            f();
-            s.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    t[reps / 2]
+    median(
+        (0..reps)
+            .map(|_| {
+                let s = Instant::now();
+                f();
+                s.elapsed().as_secs_f64() * 1e3
+            })
+            .collect(),
+    )
 }
 
 fn load() -> String {
@@ -30,12 +40,81 @@ fn load() -> String {
         .unwrap_or_else(|_| "?".into())
 }
 
-fn main() -> Result<(), RenderError> {
-    let gpu = Gpu::new(&GpuOptions::default())?;
-    let projector = GpuProjector::new(&gpu)?;
-    println!("adapter: {}", gpu.info);
-    println!("| map | CPU core (ms) | GPU (ms) | GPU / CPU | load |");
-    println!("|---|---|---|---|---|");
+/// Timestamps of the projection pass: a query set of two and its readback.
+struct Timer {
+    set: wgpu::QuerySet,
+    resolve: wgpu::Buffer,
+    read: wgpu::Buffer,
+    period_ns: f64,
+}
+
+impl Timer {
+    fn new(gpu: &Gpu) -> Option<Timer> {
+        if !gpu
+            .device
+            .features()
+            .contains(wgpu::Features::TIMESTAMP_QUERY)
+        {
+            return None;
+        }
+        let d = &gpu.device;
+        let buf = |usage| {
+            d.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("timestamps"),
+                size: 16,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        Some(Timer {
+            set: d.create_query_set(&wgpu::QuerySetDescriptor {
+                label: Some("projection timestamps"),
+                ty: wgpu::QueryType::Timestamp,
+                count: 2,
+            }),
+            resolve: buf(wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC),
+            read: buf(wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ),
+            period_ns: gpu.queue.get_timestamp_period() as f64,
+        })
+    }
+
+    /// One timed projection: milliseconds between the pass's timestamps.
+    fn time(&self, gpu: &Gpu, plan: &ProjectionPlan) -> f64 {
+        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        plan.encode_timed(
+            &mut enc,
+            Some(wgpu::ComputePassTimestampWrites {
+                query_set: &self.set,
+                beginning_of_pass_write_index: Some(0),
+                end_of_pass_write_index: Some(1),
+            }),
+        );
+        enc.resolve_query_set(&self.set, 0..2, &self.resolve, 0);
+        enc.copy_buffer_to_buffer(&self.resolve, 0, &self.read, 0, 16);
+        gpu.queue.submit([enc.finish()]);
+        let slice = self.read.slice(..);
+        slice.map_async(wgpu::MapMode::Read, |_| {});
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .unwrap();
+        let t: [u64; 2] = bytemuck::cast_slice(&slice.get_mapped_range())
+            .try_into()
+            .unwrap();
+        self.read.unmap();
+        t[1].saturating_sub(t[0]) as f64 * self.period_ns * 1e-6
+    }
+}
+
+fn projection_table(
+    gpu: &Gpu,
+    projector: &GpuProjector,
+    timer: Option<&Timer>,
+) -> Result<(), RenderError> {
+    println!(
+        "| map | CPU core (ms, {} threads) | GPU pass, timestamps (ms) | GPU fenced wall (ms) | GPU / CPU | load |",
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
+    println!("|---|---|---|---|---|---|");
     let cases = [
         ("latlong 1024x512", LayoutKind::LatLong, 1024, 512),
         ("latlong 2048x1024", LayoutKind::LatLong, 2048, 1024),
@@ -50,24 +129,41 @@ fn main() -> Result<(), RenderError> {
         let cpu = median_ms(7, || {
             std::hint::black_box(sh9::project(&img, &layout).unwrap());
         });
-        let env = GpuEnvMap::upload(&gpu, &img, &layout, EnvFormat::Rgba32Float)?;
-        let plan = ProjectionPlan::new(&gpu, &projector, &env)?;
-        let g = median_ms(7, || plan.run(&gpu).unwrap());
+        let env = GpuEnvMap::upload(gpu, &img, &layout, EnvFormat::Rgba32Float)?;
+        let plan = ProjectionPlan::new(gpu, projector, &env)?;
+        let wall = median_ms(7, || plan.run(gpu).unwrap());
+        let (stamp, best) = match timer {
+            Some(t) => {
+                t.time(gpu, &plan);
+                let g = median((0..7).map(|_| t.time(gpu, &plan)).collect());
+                (format!("{g:.3}"), g)
+            }
+            None => ("n/a (no TIMESTAMP_QUERY)".into(), wall),
+        };
         println!(
-            "| {name} | {cpu:.2} | {g:.2} | {:.2} | {} |",
-            g / cpu,
+            "| {name} | {cpu:.2} | {stamp} | {wall:.2} | {:.2} | {} |",
+            best / cpu,
             load()
         );
     }
-    // Dynamic vs static lighting, one 512x512 frame of a sphere, 1024x512 sky.
-    let (w, h) = (1024, 512);
-    let data: Vec<f32> = (0..3 * w * h).map(|i| (i % 89) as f32 * 0.01).collect();
-    let img = sh9::ImageView::new(w, h, &data).unwrap();
-    let dynamic = DynamicLighting::new(&gpu, &projector, &img)?;
-    let r = Renderer::new(gpu)?;
+    Ok(())
+}
+
+/// Static vs dynamic lighting of one `w x h` frame of a sphere under a
+/// 1024x512 sky: medians in ms.
+fn frame_costs(
+    r: &Renderer,
+    projector: &GpuProjector,
+    w: u32,
+    h: u32,
+) -> Result<(f64, f64), RenderError> {
+    let (ew, eh) = (1024, 512);
+    let data: Vec<f32> = (0..3 * ew * eh).map(|i| (i % 89) as f32 * 0.01).collect();
+    let img = sh9::ImageView::new(ew, eh, &data).unwrap();
+    let dynamic = DynamicLighting::new(&r.gpu, projector, &img)?;
     let scene = r.upload(&Shape::Sphere.scene())?;
-    let c = sh9::project(&img, &EnvLayout::new(LayoutKind::LatLong, w, h).unwrap()).unwrap();
-    let s = RenderSettings::new(512, 512, Lighting::from_coeffs(&c));
+    let c = sh9::project(&img, &EnvLayout::new(LayoutKind::LatLong, ew, eh).unwrap()).unwrap();
+    let s = RenderSettings::new(w, h, Lighting::from_coeffs(&c));
     let mut target = r.target(&s)?;
     let st = median_ms(9, || {
         r.draw(&mut target, &scene, &s).unwrap();
@@ -81,14 +177,44 @@ fn main() -> Result<(), RenderError> {
             .unwrap();
         r.finish().unwrap();
     });
-    println!();
-    println!("| 512x512 sphere frame, 1024x512 sky | ms | load |");
-    println!("|---|---|---|");
-    println!("| static lighting | {st:.2} | {} |", load());
+    Ok((st, dy))
+}
+
+fn main() -> Result<(), RenderError> {
+    let gpu = Gpu::new(&GpuOptions::default())?;
+    let projector = GpuProjector::new(&gpu)?;
+    let timer = Timer::new(&gpu);
+    println!("adapter: {}", gpu.info);
     println!(
-        "| dynamic (rotate + project + relight) | {dy:.2} | {} |",
-        load()
+        "GPU timer: {}",
+        if timer.is_some() {
+            "timestamp queries (the projection pass alone); fenced wall time beside it"
+        } else {
+            "no TIMESTAMP_QUERY on this adapter: wall time around a fenced submission"
+        }
     );
-    println!("| dynamic / static | {:.2} | |", dy / st);
+    println!(
+        "build: {}",
+        if cfg!(debug_assertions) {
+            "debug"
+        } else {
+            "release"
+        }
+    );
+    println!();
+    projection_table(&gpu, &projector, timer.as_ref())?;
+    let r = Renderer::new(gpu)?;
+    println!();
+    println!("| frame (sphere, 1024x512 sky) | static (ms) | dynamic: rotate + project + relight (ms) | dynamic - static (ms) | dynamic / static | load |");
+    println!("|---|---|---|---|---|---|");
+    for (w, h) in [(512, 512), (1920, 1080)] {
+        let (st, dy) = frame_costs(&r, &projector, w, h)?;
+        println!(
+            "| {w}x{h} | {st:.2} | {dy:.2} | {:.2} | {:.2} | {} |",
+            dy - st,
+            dy / st,
+            load()
+        );
+    }
     Ok(())
 }

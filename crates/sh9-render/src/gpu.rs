@@ -275,7 +275,9 @@ impl Gpu {
 fn open(adapter: &wgpu::Adapter) -> Result<(wgpu::Device, wgpu::Queue), String> {
     let desc = wgpu::DeviceDescriptor {
         label: Some("sh9-render"),
-        required_features: wgpu::Features::empty(),
+        // Timestamp queries where the adapter has them (benchmarks time the
+        // projection pass with them; nothing else needs a feature).
+        required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
         // Everything the adapter offers, so large images and textures work
         // on every adapter that can hold them.
         required_limits: adapter.limits(),

@@ -77,6 +77,15 @@ fn sun_frames_equal_the_cpu_projection_of_the_same_sky() {
     // No texel centre is so near the rim that f32 could put it on the other
     // side (the GPU tests the same rule in f32).
     assert!(closest > 1e-5, "a texel centre is {closest} from the rim");
+    // Regression (issue 13, item 3: the sun lit the mesh but was missing
+    // from the background): the background `sh9 render --animate sun`
+    // draws is Sun::composite of the sky, exactly this disc.
+    let mut drawn = sky.clone();
+    sun.composite(&mut drawn, w, h);
+    assert!(
+        drawn == with_sun,
+        "Sun::composite differs from the disc the GPU adds"
+    );
     let want = sh9::project(&sh9::ImageView::new(w, h, &with_sun).unwrap(), &layout).unwrap();
     let got = dynamic
         .project_frame(

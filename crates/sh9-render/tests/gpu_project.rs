@@ -304,3 +304,50 @@ fn cube_face_order_is_the_cores() {
     assert!(got.coeffs.c[3][0] > 0.1, "{:?}", got.coeffs);
     assert!(got.coeffs.c[1][0].abs() < 1e-6 && got.coeffs.c[2][0].abs() < 1e-6);
 }
+
+#[test]
+fn rotation_on_the_gpu_is_the_cores_rotation_with_no_readback() {
+    // Project, then rotate the result buffer on the GPU (the viewer's and
+    // an engine's dynamic path): equal to sh9::rotation::rotate of the CPU
+    // projection within TOL (the projection's own f32 error, a few 1e-7,
+    // plus one f32 9x9 product, ~1e-7), and bit-stable run to run.
+    let Some(g) = ctx() else { return };
+    let (w, h) = (128, 64);
+    let data = latlong_of(w, h, disc);
+    let img = ImageView::new(w, h, &data).unwrap();
+    let layout = EnvLayout::new(LayoutKind::LatLong, w, h).unwrap();
+    let want0 = cpu(&img, &layout);
+    let env = GpuEnvMap::upload(&g.0, &img, &layout, EnvFormat::Rgba32Float).unwrap();
+    let plan = ProjectionPlan::new(&g.0, &g.1, &env).unwrap();
+    let rot = project::CoeffRotation::new(&g.0, &g.1, plan.output()).unwrap();
+    for (yaw, pitch, roll) in [(0.0, 0.0, 0.0), (90.0, 0.0, 0.0), (37.0, -21.0, 113.0)] {
+        let r = sh9::rotation::from_yaw_pitch_roll(yaw, pitch, roll);
+        rot.set(&g.0, &r);
+        let mut enc = g.0.device.create_command_encoder(&Default::default());
+        plan.encode(&mut enc);
+        rot.encode(&mut enc);
+        g.0.queue.submit([enc.finish()]);
+        let got = rot.read(&g.0).unwrap();
+        let want = sh9::rotation::rotate(&want0, &r);
+        let e = common::rel_l2(&got.coeffs, &want);
+        eprintln!("rotate ({yaw}, {pitch}, {roll}): relative L2 {e:.2e}");
+        assert!(e < TOL, "({yaw}, {pitch}, {roll}): relative L2 {e:e}");
+        // Rotation keeps the solid angle and rebuilds eq. 12 from the
+        // rotated coefficients (f32: 1e-6 of the largest coefficient).
+        assert!((got.solid_angle_sum / (4.0 * std::f64::consts::PI) - 1.0).abs() < 1e-6);
+        let m = sh9::irradiance::matrices(&got.coeffs);
+        let scale = got
+            .coeffs
+            .to_flat()
+            .iter()
+            .fold(0.0f64, |a, v| a.max(v.abs()));
+        for ch in 0..3 {
+            for i in 0..4 {
+                for j in 0..4 {
+                    let d = (got.matrices[ch][i][j] - m[ch][i][j]).abs();
+                    assert!(d <= 1e-6 * scale, "M[{ch}][{i}][{j}] off by {d}");
+                }
+            }
+        }
+    }
+}

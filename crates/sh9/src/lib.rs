@@ -25,6 +25,7 @@ pub mod coeffs;
 pub mod error;
 pub mod fit;
 pub mod frame;
+pub mod gpu_tables;
 pub mod image;
 pub mod irradiance;
 pub mod irrmap;

@@ -162,6 +162,24 @@ pub fn rotate(c: &ShCoeffs, r: &Mat3) -> ShCoeffs {
     out
 }
 
+/// [`rotate`] as a 9x9 matrix `M` (row-major, storage order): the rotated
+/// coefficient `i` is `sum_j M[i][j] L_j` in each channel. Column `j` is the
+/// rotation of the unit coefficient vector `e_j` (`rotate` is linear), so `M`
+/// is block diagonal: 1, the 3x3 of band 1, the 5x5 of band 2. A GPU that
+/// holds the coefficients rotates them with this matrix and no readback.
+pub fn matrix(r: &Mat3) -> [[f64; 9]; 9] {
+    let mut m = [[0.0; 9]; 9];
+    for j in 0..9 {
+        let mut e = ShCoeffs::zero();
+        e.c[j] = [1.0, 0.0, 0.0];
+        let col = rotate(&e, r);
+        for i in 0..9 {
+            m[i][j] = col.c[i][0];
+        }
+    }
+    m
+}
+
 /// The traceless quadratic form of a channel's band 2.
 fn band2_form(l: &[f64; 9], k: &basis::BasisConsts) -> Mat3 {
     let xy = 0.5 * k.k2m * l[4];
@@ -216,6 +234,33 @@ mod tests {
                     a.c[i][ch],
                     b.c[i][ch]
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn matrix_applied_to_coefficients_is_rotate_and_is_block_diagonal() {
+        let c = sample();
+        let r = from_yaw_pitch_roll(37.0, -21.0, 113.0);
+        let m = matrix(&r);
+        let want = rotate(&c, &r);
+        let mut got = ShCoeffs::zero();
+        for i in 0..9 {
+            for j in 0..9 {
+                for ch in 0..3 {
+                    got.c[i][ch] += m[i][j] * c.c[j][ch];
+                }
+            }
+        }
+        // A reordering of the same f64 sums of O(1) values.
+        assert_close(&got, &want, 1e-13);
+        // Bands do not mix: l = 0 | 1..=3 | 4..=8.
+        let band = |k: usize| [0, 1, 1, 1, 2, 2, 2, 2, 2][k];
+        for i in 0..9 {
+            for j in 0..9 {
+                if band(i) != band(j) {
+                    assert_eq!(m[i][j], 0.0, "M[{i}][{j}]");
+                }
             }
         }
     }

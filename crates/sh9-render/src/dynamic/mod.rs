@@ -25,6 +25,36 @@ pub struct Sun {
     pub radiance: [f32; 3],
 }
 
+impl Sun {
+    /// Adds the disc to a latlong RGB image (`w x h`, row 0 at the top) on
+    /// the CPU, with the test `env_dynamic.wgsl` applies on the GPU: a texel
+    /// gains `radiance` when its centre direction (the core's latlong
+    /// convention) is within `radius` of `dir`. The animated render draws
+    /// its background from this, so the sun that lights the mesh is the one
+    /// seen behind it (texels on the rim may differ by the f32 rounding of
+    /// the GPU's test).
+    pub fn composite(&self, data: &mut [f32], w: usize, h: usize) {
+        use sh9::Layout;
+        let ll = sh9::layout::LatLong::new(w, h);
+        let n = (self.dir[0].powi(2) + self.dir[1].powi(2) + self.dir[2].powi(2)).sqrt();
+        let c = self.dir.map(|v| v / n);
+        let cos_r = self.radius.cos();
+        for y in 0..h {
+            for x in 0..w {
+                let Some(d) = ll.texel_direction(x, y) else {
+                    continue;
+                };
+                if d[0] * c[0] + d[1] * c[1] + d[2] * c[2] >= cos_r {
+                    let k = 3 * (w * y + x);
+                    for ch in 0..3 {
+                        data[k + ch] += self.radiance[ch];
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// One frame's environment: the source rotated by `yaw` radians about +y
 /// (a feature at `v` moves to `R_y(yaw) v`, as `sh9::rotation` and
 /// `sh9 render --rotate-env` turn it), plus an optional sun.

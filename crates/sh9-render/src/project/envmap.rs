@@ -5,7 +5,7 @@
 
 use crate::error::RenderError;
 use crate::gpu::Gpu;
-use sh9::layout::{CubeFace, EnvLayout, Layout};
+use sh9::layout::{EnvLayout, Layout};
 use sh9::ImageView;
 
 /// Texel format of an environment texture.
@@ -176,7 +176,7 @@ impl GpuEnvMap {
             }
             EnvLayout::Cube(c) => {
                 let f = c.face_size();
-                let faces = CubeFace::ALL.map(|face| face_pixels(img, layout, face, f));
+                let faces = sh9::gpu_tables::cube_faces(img, layout, f);
                 (EnvShape::Cube { face: f as u32 }, faces.to_vec())
             }
             other => {
@@ -228,23 +228,4 @@ impl GpuEnvMap {
             ..Default::default()
         })
     }
-}
-
-/// One face of a cube image in the face's own orientation (row 0 = top,
-/// `t = -1`), found through the core's `direction_to_pixel` at each texel
-/// centre so that every arrangement (and the cross's rotated -Z face) is
-/// read the way the CPU projection reads it.
-fn face_pixels(img: &ImageView, layout: &EnvLayout, face: CubeFace, f: usize) -> Vec<f32> {
-    let mut out = Vec::with_capacity(3 * f * f);
-    let c = |i: usize| (2 * i + 1) as f64 / f as f64 - 1.0;
-    for j in 0..f {
-        for i in 0..f {
-            let p = layout.direction_to_pixel(face.dir(c(i), c(j)));
-            let [x0, y0, x1, y1] = p.region;
-            let x = (p.x.floor() as usize).clamp(x0, x1 - 1);
-            let y = (p.y.floor() as usize).clamp(y0, y1 - 1);
-            out.extend_from_slice(&img.pixel(x, y));
-        }
-    }
-    out
 }

@@ -5,7 +5,8 @@
 //!   the exact integral of each basis function over their footprint (the
 //!   core's per-row and per-column integrals), cube texels the four-corner
 //!   arctan solid angle; both come from the core in f64 as tables
-//!   ([`tables`]), rounded once to f32.
+//!   ([`sh9::gpu_tables`], the same the browser viewer uploads), rounded
+//!   once to f32.
 //! - A fixed-order reduction (a workgroup tree, then more tree passes over
 //!   the partials), so a map gives the same bits on every run.
 //! - The result stays on the GPU ([`ProjectionPlan::output`]): nine RGB
@@ -28,10 +29,12 @@
 
 pub mod envmap;
 pub mod plan;
-pub mod tables;
+pub mod rotate;
+pub use sh9::gpu_tables as tables;
 
 pub use envmap::{EnvFormat, EnvShape, GpuEnvMap};
 pub use plan::{GpuProjection, ProjectionPlan, OUTPUT_LAYOUT};
+pub use rotate::CoeffRotation;
 
 use crate::error::RenderError;
 use crate::gpu::Gpu;
@@ -61,10 +64,12 @@ pub struct GpuProjector {
     pub(crate) cube: wgpu::ComputePipeline,
     pub(crate) reduce: wgpu::ComputePipeline,
     pub(crate) finish: wgpu::ComputePipeline,
+    pub(crate) rotate: wgpu::ComputePipeline,
     pub(crate) latlong_bgl: wgpu::BindGroupLayout,
     pub(crate) cube_bgl: wgpu::BindGroupLayout,
     pub(crate) reduce_bgl: wgpu::BindGroupLayout,
     pub(crate) finish_bgl: wgpu::BindGroupLayout,
+    pub(crate) rotate_bgl: wgpu::BindGroupLayout,
 }
 
 fn entry(binding: u32, ty: wgpu::BindingType) -> wgpu::BindGroupLayoutEntry {
@@ -155,6 +160,12 @@ impl GpuProjector {
                 &[params(), storage(6, true), storage(7, false)],
             );
             let finish_bgl = bgl("project finish", &[storage(6, true), storage(8, false)]);
+            let mut rot = params();
+            rot.binding = 9;
+            let rotate_bgl = bgl(
+                "rotate coefficients",
+                &[rot, storage(10, true), storage(8, false)],
+            );
             let pipeline = |name: &str, layout: &wgpu::BindGroupLayout| {
                 let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                     label: Some(name),
@@ -175,10 +186,12 @@ impl GpuProjector {
                 cube: pipeline("project_cube", &cube_bgl),
                 reduce: pipeline("reduce", &reduce_bgl),
                 finish: pipeline("finish", &finish_bgl),
+                rotate: pipeline("rotate", &rotate_bgl),
                 latlong_bgl,
                 cube_bgl,
                 reduce_bgl,
                 finish_bgl,
+                rotate_bgl,
             }
         })
     }

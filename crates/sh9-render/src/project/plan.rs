@@ -204,9 +204,19 @@ impl ProjectionPlan {
 
     /// Records the projection into `encoder` (one compute pass).
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder) {
+        self.encode_timed(encoder, None);
+    }
+
+    /// [`ProjectionPlan::encode`] with the pass's start and end timestamps
+    /// written to `timestamps` (device with `Features::TIMESTAMP_QUERY`).
+    pub fn encode_timed(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) {
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("sh9 projection"),
-            timestamp_writes: None,
+            timestamp_writes: timestamps,
         });
         for p in &self.passes {
             pass.set_pipeline(&p.pipeline);
@@ -242,6 +252,13 @@ impl ProjectionPlan {
     /// # Errors
     /// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory error, or mapping the readback buffer fails.
     pub fn read(&self, gpu: &Gpu) -> Result<GpuProjection, RenderError> {
+        read_output(gpu, &self.output)
+    }
+}
+
+/// Copies an output buffer ([`OUTPUT_LAYOUT`]) to the CPU (waits for the GPU).
+pub fn read_output(gpu: &Gpu, output: &wgpu::Buffer) -> Result<GpuProjection, RenderError> {
+    {
         let staging = gpu.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("sh9 coefficients readback"),
             size: OUTPUT_SIZE,
@@ -253,7 +270,7 @@ impl ProjectionPlan {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("sh9 coefficients readback"),
             });
-        enc.copy_buffer_to_buffer(&self.output, 0, &staging, 0, OUTPUT_SIZE);
+        enc.copy_buffer_to_buffer(output, 0, &staging, 0, OUTPUT_SIZE);
         gpu.queue.submit([enc.finish()]);
         let bytes = crate::render::readback::map_read(gpu, &staging)?;
         Ok(decode_output(bytemuck::cast_slice(&bytes)))

@@ -197,17 +197,18 @@ fn reduce(@builtin(workgroup_id) wg: vec3<u32>, @builtin(local_invocation_index)
     tree_store(lid, g, acc);
 }
 
-// RH2001 eq. 12: the symmetric matrix of one channel.
-fn channel_matrix(c: u32) -> mat4x4<f32> {
-    let l00 = partials_in[c];
-    let l1m1 = partials_in[3u + c];
-    let l10 = partials_in[6u + c];
-    let l11 = partials_in[9u + c];
-    let l2m2 = partials_in[12u + c];
-    let l2m1 = partials_in[15u + c];
-    let l20 = partials_in[18u + c];
-    let l21 = partials_in[21u + c];
-    let l22 = partials_in[24u + c];
+// RH2001 eq. 12: the symmetric matrix of channel `c` of an accumulator.
+fn channel_matrix(acc: array<f32, 28>, c: u32) -> mat4x4<f32> {
+    var v = acc;
+    let l00 = v[c];
+    let l1m1 = v[3u + c];
+    let l10 = v[6u + c];
+    let l11 = v[9u + c];
+    let l2m2 = v[12u + c];
+    let l2m1 = v[15u + c];
+    let l20 = v[18u + c];
+    let l21 = v[21u + c];
+    let l22 = v[24u + c];
     return mat4x4<f32>(
         vec4<f32>(C1 * l22, C1 * l2m2, C1 * l21, C2 * l11),
         vec4<f32>(C1 * l2m2, -C1 * l22, C1 * l2m1, C2 * l1m1),
@@ -216,14 +217,55 @@ fn channel_matrix(c: u32) -> mat4x4<f32> {
     );
 }
 
+// An accumulator (27 coefficients, then the solid angle) as the result.
+fn write_result(acc: array<f32, 28>) {
+    var v = acc;
+    for (var k = 0u; k < 9u; k++) {
+        result.coeffs[k] = vec4<f32>(v[3u * k], v[3u * k + 1u], v[3u * k + 2u], 0.0);
+    }
+    result.solid_angle = vec4<f32>(v[27], 0.0, 0.0, 0.0);
+    for (var c = 0u; c < 3u; c++) {
+        result.irradiance[c] = channel_matrix(v, c);
+    }
+}
+
 // The last partial becomes the result.
 @compute @workgroup_size(1)
 fn finish() {
-    for (var k = 0u; k < 9u; k++) {
-        result.coeffs[k] = vec4<f32>(partials_in[3u * k], partials_in[3u * k + 1u], partials_in[3u * k + 2u], 0.0);
+    var v: array<f32, 28>;
+    for (var q = 0u; q < NV; q++) {
+        v[q] = partials_in[q];
     }
-    result.solid_angle = vec4<f32>(partials_in[27], 0.0, 0.0, 0.0);
-    for (var c = 0u; c < 3u; c++) {
-        result.irradiance[c] = channel_matrix(c);
+    write_result(v);
+}
+
+// Rotation of coefficients already on the GPU (a projector's result, or
+// coefficients the page edited): the core's `sh9::rotation::matrix`, a 9x9
+// block-diagonal matrix M in storage order (row i at m[3i .. 3i + 2], 12
+// floats of which the first 9 are used: uniform arrays step by 16 bytes).
+// L'_i = sum_j M[i][j] L_j per channel: the lighting turned by R, exact for
+// l <= 2 (the closed form in `sh9::rotation`). The matrices are rebuilt
+// from the rotated coefficients, so a shading pass that reads `result`
+// relights with no readback.
+struct Rotation {
+    m: array<vec4<f32>, 27>,
+}
+
+@group(0) @binding(9) var<uniform> rot: Rotation;
+@group(0) @binding(10) var<storage, read> sh_in: ShOut;
+
+@compute @workgroup_size(1)
+fn rotate() {
+    var v: array<f32, 28>;
+    for (var i = 0u; i < 9u; i++) {
+        for (var j = 0u; j < 9u; j++) {
+            let m = rot.m[3u * i + j / 4u][j % 4u];
+            let l = sh_in.coeffs[j];
+            v[3u * i] += m * l.r;
+            v[3u * i + 1u] += m * l.g;
+            v[3u * i + 2u] += m * l.b;
+        }
     }
+    v[27] = sh_in.solid_angle.x;
+    write_result(v);
 }

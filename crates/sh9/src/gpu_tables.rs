@@ -1,11 +1,16 @@
-//! The tables the projection shader reads, computed in f64 by the sh9 core
-//! and rounded once to f32: the latlong per-row and per-column integrals and
-//! the cube's per-texel solid angles. Nothing here re-derives a formula;
-//! each value is one of the core's (see `sh9::layout::latlong` and
-//! `sh9::layout::cube`).
+//! What a GPU projector (RH2001 eq. 10 as a compute shader, e.g.
+//! `sh9-render`'s `project.wgsl`, run natively by wgpu and in the browser by
+//! WebGPU) needs from the core, computed in f64 and rounded once to f32: the
+//! latlong per-row and per-column integrals, the cube's per-texel solid
+//! angles, the six faces of a cube image in the order and orientation the
+//! shader reads, and the WGSL constants. Nothing here re-derives a formula;
+//! each value is one of the core's (see [`crate::layout::latlong`] and
+//! [`crate::layout::cube`]). No GPU code lives here: this is the data, so
+//! every front end (wgpu, wasm) uploads the same tables.
 
-use sh9::basis;
-use sh9::layout::{CubeArrangement, CubeLayout, LatLong, Layout};
+use crate::basis;
+use crate::image::ImageView;
+use crate::layout::{CubeArrangement, CubeFace, CubeLayout, EnvLayout, LatLong, Layout};
 
 /// Latlong row factors, 12 f32 (3 vec4) per row. With the core's polar
 /// integrals `p1, pc, ps, psc, pss, pcc` of the row's band, the column's
@@ -57,7 +62,7 @@ pub fn latlong_rows(ll: &LatLong) -> Vec<f32> {
 /// Latlong column integrals, 8 f32 (2 vec4) per column:
 /// `[cos, sin, cos^2, sin cos | sin^2, 0, 0, 0]`, each the exact integral of
 /// that function of phi over the column (the core's
-/// [`sh9::layout::latlong::ColumnIntegrals`]; `sin^2 = dphi - cos^2`).
+/// [`crate::layout::latlong::ColumnIntegrals`]; `sin^2 = dphi - cos^2`).
 pub fn latlong_cols(ll: &LatLong) -> Vec<f32> {
     let c = ll.column_integrals();
     let mut out = Vec::with_capacity(8 * ll.width());
@@ -96,7 +101,7 @@ pub fn cube_omega(f: usize) -> Vec<f32> {
 /// digits (enough to round-trip an f32).
 pub fn wgsl_constants() -> String {
     let k = basis::consts();
-    let [c1, c2, c3, c4, c5] = sh9::irradiance::matrix_constants();
+    let [c1, c2, c3, c4, c5] = crate::irradiance::matrix_constants();
     let consts = [
         ("K00", k.k00),
         ("K1", k.k1),
@@ -113,6 +118,46 @@ pub fn wgsl_constants() -> String {
         .iter()
         .map(|(n, v)| format!("const {n}: f32 = {:.9e};\n", *v as f32))
         .collect()
+}
+
+/// The rotation uniform of `project.wgsl`'s `rotate` for the lighting turned
+/// by `r` (orthogonal): the core's 9x9 matrix ([`crate::rotation::matrix`],
+/// the convention of [`crate::rotation::rotate`]), row `i` at floats
+/// `12 i .. 12 i + 9` (a WGSL uniform array of 27 `vec4<f32>`).
+pub fn rotation_uniform(r: &crate::frame::Mat3) -> [f32; 108] {
+    let m = crate::rotation::matrix(r);
+    let mut out = [0f32; 108];
+    for (i, row) in m.iter().enumerate() {
+        for (j, v) in row.iter().enumerate() {
+            out[12 * i + j] = *v as f32;
+        }
+    }
+    out
+}
+
+/// The six faces of a cube image (`layout` must be a cube layout of face
+/// edge `f`), layers `+X -X +Y -Y +Z -Z` ([`CubeFace::ALL`]), each `f x f`
+/// RGB row-major in the face's own orientation (row 0 = top, `t = -1`):
+/// what a GPU cube texture holds. Each texel is found through the core's
+/// `direction_to_pixel` at the texel centre, so every arrangement (and the
+/// cross's rotated -Z face) is read the way the CPU projection reads it.
+pub fn cube_faces(img: &ImageView, layout: &EnvLayout, f: usize) -> [Vec<f32>; 6] {
+    CubeFace::ALL.map(|face| face_pixels(img, layout, face, f))
+}
+
+fn face_pixels(img: &ImageView, layout: &EnvLayout, face: CubeFace, f: usize) -> Vec<f32> {
+    let mut out = Vec::with_capacity(3 * f * f);
+    let c = |i: usize| (2 * i + 1) as f64 / f as f64 - 1.0;
+    for j in 0..f {
+        for i in 0..f {
+            let p = layout.direction_to_pixel(face.dir(c(i), c(j)));
+            let [x0, y0, x1, y1] = p.region;
+            let x = (p.x.floor() as usize).clamp(x0, x1 - 1);
+            let y = (p.y.floor() as usize).clamp(y0, y1 - 1);
+            out.extend_from_slice(&img.pixel(x, y));
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -133,6 +178,39 @@ mod tests {
         let s: f64 = (0..16).map(|y| rows[12 * y + 9] as f64 * 32.0).sum();
         // 16 f32-rounded rows: relative error ~1e-7.
         assert!((s - 4.0 * std::f64::consts::PI).abs() < 1e-5, "{s}");
+    }
+
+    #[test]
+    fn cube_faces_put_each_face_in_its_layer_for_every_arrangement() {
+        use crate::layout::LayoutKind;
+        let f = 4;
+        for kind in [LayoutKind::VCross, LayoutKind::HCross, LayoutKind::Faces] {
+            let layout = EnvLayout::with_size(kind, f).unwrap();
+            let (w, h) = (layout.width(), layout.height());
+            // Each texel holds the CubeFace::ALL index of the face its centre
+            // looks at (largest axis, sign): 1..=6, 0 outside the cross.
+            let mut data = vec![0f32; 3 * w * h];
+            for y in 0..h {
+                for x in 0..w {
+                    if let Some(d) = layout.texel_direction(x, y) {
+                        let a = (0..3)
+                            .max_by(|&i, &j| d[i].abs().total_cmp(&d[j].abs()))
+                            .unwrap();
+                        let v = (2 * a + usize::from(d[a] < 0.0) + 1) as f32;
+                        data[3 * (w * y + x)..3 * (w * y + x) + 3].fill(v);
+                    }
+                }
+            }
+            let img = ImageView::new(w, h, &data).unwrap();
+            let faces = cube_faces(&img, &layout, f);
+            for (k, face) in faces.iter().enumerate() {
+                assert_eq!(face.len(), 3 * f * f);
+                assert!(
+                    face.iter().all(|&v| v == (k + 1) as f32),
+                    "{kind:?} face {k}: {face:?}"
+                );
+            }
+        }
     }
 
     #[test]
