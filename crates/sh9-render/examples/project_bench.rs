@@ -97,9 +97,8 @@ impl Timer {
         gpu.device
             .poll(wgpu::PollType::wait_indefinitely())
             .unwrap();
-        let t: [u64; 2] = bytemuck::cast_slice(&slice.get_mapped_range())
-            .try_into()
-            .unwrap();
+        let bytes = slice.get_mapped_range().unwrap().to_vec();
+        let t: [u64; 2] = bytemuck::cast_slice(&bytes).try_into().unwrap();
         self.read.unmap();
         t[1].saturating_sub(t[0]) as f64 * self.period_ns * 1e-6
     }
