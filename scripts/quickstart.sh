@@ -3,10 +3,12 @@
 # map (Poly Haven "Royal Esplanade", CC0). Extra arguments go to `sh9 coeffs`.
 #
 # Two builds, so the first result comes early: the light binary (no GPU
-# stack: cargo feature `gpu` off) prints the coefficients, then the full
-# binary (GPU renderer, browser viewer) replaces it at target/release/sh9.
-# The second build reuses every artifact of the first (scripts/
-# check-light-build.sh keeps it so) and compiles only the GPU stack.
+# stack and no PNG/JPEG/EXR codecs: cargo features `gpu` and `codecs` off;
+# the embedded map is Radiance HDR, read by sh9's own decoder) prints the
+# coefficients, then the full binary (GPU renderer, browser viewer, every
+# format) replaces it at target/release/sh9. The second build reuses every
+# artifact of the first but sh9-io and the crates above it
+# (scripts/check-light-build.sh keeps it so).
 # Progress goes to stderr (cargo's own lines), the coefficients to stdout.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -24,13 +24,31 @@ mod color;
 mod embedded;
 pub mod env;
 mod error;
+#[cfg(feature = "exr")]
+mod exr;
+#[cfg(not(feature = "exr"))]
+#[path = "exr_off.rs"]
 mod exr;
 mod format;
 mod hdr;
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 mod hdr_stream;
 mod image;
+#[cfg(feature = "ldr")]
 mod ldr;
+#[cfg(not(feature = "ldr"))]
+#[path = "ldr_off.rs"]
+mod ldr;
+// The stand-ins are tested in every build (their tests call two of their
+// functions each; the others have the same one-line body).
+#[cfg(all(test, feature = "exr"))]
+#[allow(dead_code)]
+#[path = "exr_off.rs"]
+mod exr_off;
+#[cfg(all(test, feature = "ldr"))]
+#[allow(dead_code)]
+#[path = "ldr_off.rs"]
+mod ldr_off;
 mod load;
 mod pfm;
 mod save;
