@@ -12,7 +12,7 @@
 //! Lambertian with the base colour as albedo.
 //!
 //! Failures: a file that does not parse or validate, missing buffer data, a
-//! range or accessor type the readers cannot use ([`crate::gltf_check`]), a
+//! range or accessor type the readers cannot use (checked by the private `gltf_check` module), a
 //! node that is its own ancestor, a file outside the limits of
 //! [`MeshLimits`] or a reference its path policy refuses ([`crate::refs`])
 //! is an error; an image that cannot be found or decoded is a warning, and
@@ -29,6 +29,9 @@ use std::collections::HashMap;
 use std::path::Path;
 
 /// Loads a `.gltf` or `.glb` file within the default [`MeshLimits`].
+///
+/// # Errors
+/// As [`load_gltf_with`].
 pub fn load_gltf(path: &Path) -> Result<Scene, MeshError> {
     load_gltf_with(path, &MeshLimits::default())
 }
@@ -36,6 +39,14 @@ pub fn load_gltf(path: &Path) -> Result<Scene, MeshError> {
 /// Loads a `.gltf` or `.glb` file within `limits`; external buffers and
 /// images are read from the file's folder under the path policy of
 /// [`crate::refs`].
+///
+/// # Errors
+/// [`MeshError::Scene`] when the file cannot be read, is not glTF/GLB, or
+/// has a range, accessor type or node cycle the readers cannot use;
+/// [`MeshError::Limit`] beyond `limits` (bytes of buffers and images, node
+/// instances, triangles); [`MeshError::Reference`] for a buffer or image
+/// URI outside the folder or not a regular file;
+/// [`MeshError::EmptyScene`] when no node draws a triangle.
 pub fn load_gltf_with(path: &Path, limits: &MeshLimits) -> Result<Scene, MeshError> {
     let file = path.display().to_string();
     let mut budget = Budget::new(limits, &file);
@@ -47,12 +58,18 @@ pub fn load_gltf_with(path: &Path, limits: &MeshLimits) -> Result<Scene, MeshErr
 
 /// Loads from bytes within the default [`MeshLimits`]; external URIs are
 /// resolved against `base` (none: only embedded data works).
+///
+/// # Errors
+/// As [`load_gltf_with`].
 pub fn load_gltf_bytes(bytes: &[u8], base: Option<&Path>, file: &str) -> Result<Scene, MeshError> {
     load_gltf_bytes_with(bytes, base, file, &MeshLimits::default())
 }
 
 /// Loads from bytes within `limits` (the bytes themselves count towards
 /// [`MeshLimits::max_bytes`]); `file` names the source in messages.
+///
+/// # Errors
+/// As [`load_gltf_with`].
 pub fn load_gltf_bytes_with(
     bytes: &[u8],
     base: Option<&Path>,

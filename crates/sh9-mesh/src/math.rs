@@ -1,6 +1,6 @@
 //! Small f64 linear algebra for the camera and transforms. Matrices are
 //! row-major `m[row][col]` acting on column vectors (`p' = M p`), like
-//! [`sh9::Mat4`]; [`to_wgsl_cols`] converts to the column-major layout WGSL
+//! `sh9::Mat4`; [`to_wgsl_cols`] converts to the column-major layout WGSL
 //! expects.
 
 /// A 4x4 matrix, row-major: `m[row][col]`.

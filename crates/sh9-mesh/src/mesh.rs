@@ -39,6 +39,11 @@ impl Mesh {
 
     /// Checks indices and finiteness; what a loader calls before handing
     /// the mesh over.
+    ///
+    /// # Errors
+    /// [`MeshError::Scene`], naming `what`, when the index count is not a
+    /// multiple of 3, an index is out of range or a vertex has a NaN or
+    /// infinite value.
     pub fn validate(&self, what: &str) -> Result<(), MeshError> {
         if !self.indices.len().is_multiple_of(3) {
             return Err(MeshError::scene(what, "index count is not a multiple of 3"));
@@ -65,6 +70,9 @@ impl Mesh {
     /// Computes smooth, area-weighted vertex normals. Vertices at the same
     /// position share one normal, so UV seams (vertices split by a loader)
     /// do not show as shading seams.
+    ///
+    /// # Panics
+    /// When an index is out of range (call [`Mesh::validate`] first).
     pub fn compute_smooth_normals(&mut self) {
         let key = |p: [f32; 3]| p.map(f32::to_bits);
         let mut slot: HashMap<[u32; 3], usize> = HashMap::new();
@@ -140,6 +148,9 @@ pub struct TextureImage {
 impl TextureImage {
     /// Decodes a PNG/JPEG file (a regular file, within the default
     /// [`MeshLimits::max_bytes`]).
+    ///
+    /// # Errors
+    /// As [`TextureImage::load_limited`] with the default limits.
     pub fn load(path: &std::path::Path) -> Result<TextureImage, MeshError> {
         Self::load_limited(path, &MeshLimits::default())
     }
@@ -147,6 +158,11 @@ impl TextureImage {
     /// Decodes a PNG/JPEG file: only a regular file is read, and the file
     /// and the decoded image each within `limits.max_bytes`. The path is
     /// taken as given (a command-line path, not a mesh's reference).
+    ///
+    /// # Errors
+    /// [`MeshError::Texture`] for a file that is missing, not a regular
+    /// file, unreadable or not a decodable PNG/JPEG; [`MeshError::Limit`]
+    /// for a file or image above the limit.
     pub fn load_limited(
         path: &std::path::Path,
         limits: &MeshLimits,
@@ -164,12 +180,20 @@ impl TextureImage {
     }
 
     /// Decodes PNG/JPEG bytes (within the default [`MeshLimits::max_bytes`]).
+    ///
+    /// # Errors
+    /// As [`TextureImage::decode_limited`].
     pub fn decode(bytes: &[u8], name: &str) -> Result<TextureImage, MeshError> {
         Self::decode_limited(bytes, name, MeshLimits::DEFAULT_MAX_BYTES)
     }
 
     /// Decodes PNG/JPEG bytes whose RGBA8 image (4 bytes a pixel) fits in
     /// `max_bytes`; the size in the header is checked before decoding.
+    ///
+    /// # Errors
+    /// [`MeshError::Limit`] when the header's size needs more than
+    /// `max_bytes`; [`MeshError::Texture`] when the bytes are no PNG/JPEG,
+    /// fail to decode or give an empty image.
     pub fn decode_limited(
         bytes: &[u8],
         name: &str,
@@ -305,6 +329,9 @@ impl Scene {
     }
 
     /// Triangles drawn: each draw's mesh counted once per draw.
+    ///
+    /// # Panics
+    /// When a draw refers to a missing mesh (see [`Scene::validate`]).
     pub fn triangle_count(&self) -> usize {
         self.draws
             .iter()
@@ -351,6 +378,11 @@ impl Scene {
 
     /// Checks that there is something to draw and that every reference is
     /// in range. Called by the loaders and by the renderer.
+    ///
+    /// # Errors
+    /// [`MeshError::Scene`] for a mesh that fails [`Mesh::validate`], a
+    /// missing material, texture or mesh, or a non-finite transform;
+    /// [`MeshError::EmptyScene`] when nothing has a triangle.
     pub fn validate(&self, what: &str) -> Result<(), MeshError> {
         for (i, m) in self.meshes.iter().enumerate() {
             m.validate(&format!("{what} (mesh {i})"))?;

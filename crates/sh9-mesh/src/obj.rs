@@ -24,12 +24,22 @@ use std::collections::HashMap;
 use std::path::Path;
 
 /// Loads an OBJ file within the default [`MeshLimits`].
+///
+/// # Errors
+/// As [`load_obj_with`].
 pub fn load_obj(path: &Path) -> Result<Scene, MeshError> {
     load_obj_with(path, &MeshLimits::default())
 }
 
 /// Loads an OBJ file within `limits`; `mtllib` and `map_Kd` are read from
 /// the file's folder under the path policy of [`crate::refs`].
+///
+/// # Errors
+/// [`MeshError::Scene`] when the file cannot be read or parsed, or a face
+/// index is out of range; [`MeshError::Limit`] beyond `limits` (bytes,
+/// triangles); [`MeshError::Reference`] for an `mtllib` or `map_Kd` outside
+/// the folder or not a regular file (a missing one is a warning);
+/// [`MeshError::EmptyScene`] for a file without faces.
 pub fn load_obj_with(path: &Path, limits: &MeshLimits) -> Result<Scene, MeshError> {
     let file = path.display().to_string();
     let mut budget = Budget::new(limits, &file);
@@ -43,6 +53,9 @@ pub fn load_obj_with(path: &Path, limits: &MeshLimits) -> Result<Scene, MeshErro
 /// [`MeshLimits::max_bytes`]); `mtllib` and `map_Kd` are resolved against
 /// `base` (none: materials are not loaded, with a warning). `file` names
 /// the source in messages.
+///
+/// # Errors
+/// As [`load_obj_with`].
 pub fn load_obj_bytes_with(
     bytes: &[u8],
     base: Option<&Path>,

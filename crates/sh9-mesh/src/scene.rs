@@ -39,12 +39,21 @@ impl Shape {
 /// Loads `.obj`, `.gltf` or `.glb` within the default [`MeshLimits`].
 /// `texture` (if given) is bound to every material without a texture of its
 /// own (e.g. an OBJ without MTL).
+///
+/// # Errors
+/// As [`load_scene_with`].
 pub fn load_scene(path: &Path, texture: Option<&Path>) -> Result<Scene, MeshError> {
     load_scene_with(path, texture, &MeshLimits::default())
 }
 
 /// [`load_scene`] within `limits` (also for `texture`, which is read as
 /// given: a command-line path is not held to the mesh's folder).
+///
+/// # Errors
+/// [`MeshError::Scene`] for an extension other than `.obj`, `.gltf` or
+/// `.glb`; the errors of [`crate::obj::load_obj_with`] or
+/// [`crate::gltf::load_gltf_with`]; the errors of
+/// [`TextureImage::load_limited`] for `texture`.
 pub fn load_scene_with(
     path: &Path,
     texture: Option<&Path>,

@@ -10,14 +10,17 @@ pub const SOFTWARE_DRIVER_HINT: &str = "install a software driver, e.g. `apt-get
 
 /// Every failure of the renderer. Messages name no front-end flag; the CLI
 /// adds its own from the variant.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug)]
 #[non_exhaustive]
 pub enum RenderError {
     /// wgpu found no adapter at all.
     NoAdapter,
-    /// `--adapter INDEX|NAME` matched none of the adapters listed.
+    /// The adapter asked for (an index or part of a name) matched none of
+    /// the adapters listed.
     AdapterNotFound {
+        /// The index or name asked for.
         wanted: String,
+        /// Every adapter found, one description each.
         available: Vec<String>,
     },
     /// The adapter refused to create a device.
@@ -31,8 +34,10 @@ pub enum RenderError {
     EmptyScene(String),
     /// An argument out of range (image size, camera, ...).
     Invalid(String),
-    /// Writing the output image failed.
-    Output(String),
+    /// Writing the output image failed. Transparent: the message is the
+    /// [`sh9_io::IoError`]'s, and its source (the operating system's error)
+    /// is this error's [`source`](std::error::Error::source).
+    Output(sh9_io::IoError),
     /// A computation of the math core refused its input (kept as the
     /// [`source`](std::error::Error::source)).
     Core(sh9::Error),
@@ -64,7 +69,7 @@ impl fmt::Display for RenderError {
             RenderError::Mesh(e) => write!(f, "{e}"),
             RenderError::EmptyScene(m) => write!(f, "nothing to render: {m}"),
             RenderError::Invalid(m) => write!(f, "{m}"),
-            RenderError::Output(m) => write!(f, "{m}"),
+            RenderError::Output(e) => write!(f, "{e}"),
             RenderError::Core(e) => write!(f, "{e}"),
             RenderError::BadBackground(s) => {
                 write!(f, "background '{s}': expected env, transparent or #rrggbb")
@@ -81,6 +86,9 @@ impl std::error::Error for RenderError {
         match self {
             RenderError::Core(e) => Some(e),
             RenderError::Mesh(e) => Some(e),
+            // Transparent: the message is the IoError's, so its source
+            // (the operating system's error) is ours.
+            RenderError::Output(e) => std::error::Error::source(e),
             _ => None,
         }
     }
@@ -95,5 +103,30 @@ impl From<sh9::Error> for RenderError {
 impl From<MeshError> for RenderError {
     fn from(e: MeshError) -> Self {
         RenderError::Mesh(e)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::error::Error as _;
+
+    /// Regression (issue 11, sources kept): a failed write used to become
+    /// `Output(String)`, dropping the operating system's error. Now the
+    /// message is the IoError's and its `io::Error` is the source.
+    #[test]
+    fn output_error_keeps_the_io_source() {
+        let io = sh9_io::IoError::WriteFailed {
+            file: "out.png".into(),
+            source: std::io::Error::other("disk full"),
+        };
+        let text = io.to_string();
+        let e = RenderError::Output(io);
+        assert_eq!(e.to_string(), text);
+        let src = e.source().expect("the io::Error is the source");
+        assert_eq!(src.to_string(), "disk full");
+        assert!(RenderError::from(sh9::Error::NegativeMean)
+            .source()
+            .is_some());
     }
 }

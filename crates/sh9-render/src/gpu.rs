@@ -307,7 +307,7 @@ mod tests {
             backends: Some(wgpu::Backends::empty()),
         };
         let err = Gpu::new(&opts).unwrap_err();
-        assert_eq!(err, RenderError::NoAdapter);
+        assert!(matches!(err, RenderError::NoAdapter), "{err}");
         assert!(err.to_string().contains("mesa-vulkan-drivers"), "{err}");
     }
 }

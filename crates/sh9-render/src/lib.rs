@@ -26,6 +26,8 @@
 //! # Ok::<(), RenderError>(())
 //! ```
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
+#![warn(clippy::missing_errors_doc, clippy::missing_panics_doc)]
 
 pub mod background;
 pub mod camera;

@@ -48,5 +48,5 @@ pub fn save(img: &RenderedImage, path: &Path) -> Result<(), RenderError> {
             )))
         }
     };
-    r.map_err(|e| RenderError::Output(e.to_string()))
+    r.map_err(RenderError::Output)
 }

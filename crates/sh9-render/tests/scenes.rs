@@ -282,7 +282,7 @@ fn no_adapter_is_an_error_with_install_hint() {
         backends: Some(wgpu::Backends::empty()),
     };
     let e = Gpu::new(&opts).unwrap_err();
-    assert_eq!(e, RenderError::NoAdapter);
+    assert!(matches!(e, RenderError::NoAdapter), "{e}");
     assert!(
         e.to_string()
             .contains("apt-get install -y mesa-vulkan-drivers"),

@@ -4,8 +4,8 @@
 //! latlong per-row and per-column integrals, the cube's per-texel solid
 //! angles, the six faces of a cube image in the order and orientation the
 //! shader reads, and the WGSL constants. Nothing here re-derives a formula;
-//! each value is one of the core's (see [`crate::layout::latlong`] and
-//! [`crate::layout::cube`]). No GPU code lives here: this is the data, so
+//! each value is one of the core's (see [`crate::layout::LatLong`] and
+//! [`crate::layout::CubeLayout`]). No GPU code lives here: this is the data, so
 //! every front end (wgpu, wasm) uploads the same tables.
 
 use crate::basis;

@@ -257,6 +257,10 @@ impl ProjectionPlan {
 }
 
 /// Copies an output buffer ([`OUTPUT_LAYOUT`]) to the CPU (waits for the GPU).
+///
+/// # Errors
+/// [`RenderError::Gpu`] when wgpu reports a validation or out-of-memory
+/// error, or mapping the readback buffer fails.
 pub fn read_output(gpu: &Gpu, output: &wgpu::Buffer) -> Result<GpuProjection, RenderError> {
     {
         let staging = gpu.device.create_buffer(&wgpu::BufferDescriptor {

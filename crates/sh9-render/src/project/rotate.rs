@@ -32,6 +32,9 @@ impl std::fmt::Debug for CoeffRotation {
 impl CoeffRotation {
     /// A pass that rotates the coefficients in `input` (a buffer of
     /// [`OUTPUT_SIZE`] bytes with `STORAGE` usage), initially by the identity.
+    ///
+    /// # Errors
+    /// [`RenderError::Gpu`] when wgpu refuses the buffers or the bind group.
     pub fn new(
         gpu: &Gpu,
         projector: &GpuProjector,
@@ -107,6 +110,9 @@ impl CoeffRotation {
     }
 
     /// Copies the rotated result to the CPU (waits for the GPU).
+    ///
+    /// # Errors
+    /// As [`read_output`].
     pub fn read(&self, gpu: &Gpu) -> Result<GpuProjection, RenderError> {
         read_output(gpu, &self.output)
     }
