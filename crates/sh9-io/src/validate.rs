@@ -92,6 +92,9 @@ pub fn check_pixels(img: &Image) -> PixelReport {
 
 /// [`check_pixels`] on a row-major RGB buffer with `width` pixels a row.
 pub(crate) fn scan(data: &[f32], width: usize) -> PixelReport {
+    if all_finite_non_negative(data) {
+        return PixelReport::default();
+    }
     let w = width.max(1);
     let mut report = PixelReport::default();
     for (i, px) in data.chunks_exact(3).enumerate() {
@@ -100,6 +103,16 @@ pub(crate) fn scan(data: &[f32], width: usize) -> PixelReport {
         record(&mut report, i, w, nonfinite, negative);
     }
     report
+}
+
+/// True when every sample is finite and non-negative (`0 <= v < inf` fails
+/// for NaN, infinities and negatives), as a branch-free fold the compiler
+/// vectorises: the common clean image skips the per-pixel report.
+fn all_finite_non_negative(data: &[f32]) -> bool {
+    data.chunks(4096).all(|c| {
+        c.iter()
+            .fold(true, |ok, &v| ok & (0.0..f32::INFINITY).contains(&v))
+    })
 }
 
 /// Replaces NaN and infinite samples by 0 and negative samples by 0, and
@@ -173,5 +186,29 @@ fn record(r: &mut PixelReport, i: usize, w: usize, nonfinite: bool, negative: bo
     } else if negative {
         r.negative += 1;
         r.first_negative.get_or_insert((i % w, i / w));
+    }
+}
+
+#[cfg(test)]
+mod clean_tests {
+    use super::*;
+
+    /// The fast check agrees with the per-pixel report on each kind of value.
+    #[test]
+    fn fast_clean_check_matches_the_report() {
+        for (v, clean) in [
+            (0.0f32, true),
+            (-0.0, true),
+            (3e38, true),
+            (f32::NAN, false),
+            (f32::INFINITY, false),
+            (f32::NEG_INFINITY, false),
+            (-1e-30, false),
+        ] {
+            let mut data = vec![1.0f32; 3 * 5000];
+            data[3 * 4321 + 2] = v;
+            assert_eq!(all_finite_non_negative(&data), clean, "{v}");
+            assert_eq!(scan(&data, 100).is_clean(), clean, "{v}");
+        }
     }
 }

@@ -15,7 +15,9 @@ use std::time::Instant;
 const EXAMPLES: &str = "Examples:
   sh9 bench                                  # in-memory maps, 1 and 2 threads
   sh9 bench --files ../shared/probes/polyhaven/*.hdr  # also end to end per file
-  sh9 bench --repeats 21 --threads 1,2,4";
+  sh9 bench --repeats 21 --threads 1,2,4
+  sh9 bench --files in.hdr --resample big.hdr --size 16384x8192  # make an input
+  sh9 bench --stream --files big.hdr       # streamed load: decode vs decode + project";
 
 #[derive(Args, Debug)]
 #[command(before_help = EXAMPLES)]
@@ -104,6 +106,8 @@ pub fn run(args: BenchArgs) -> Result<()> {
         (LayoutKind::LatLong, 1024, 512),
         (LayoutKind::LatLong, 4096, 2048),
         (LayoutKind::Angular, 1000, 1000),
+        (LayoutKind::VCross, 768, 1024),
+        (LayoutKind::VCross, 3072, 4096),
     ] {
         let data = synthetic(w, h);
         let img = ImageView::new(w, h, &data).map_err(CliError::runtime)?;

@@ -80,3 +80,17 @@ pub fn table(files: &[PathBuf], repeats: usize) -> Result<()> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::parse_size;
+
+    #[test]
+    fn sizes_parse_as_width_by_height() {
+        assert_eq!(parse_size("16384x8192"), Ok((16384, 8192)));
+        assert_eq!(parse_size("3X4"), Ok((3, 4)));
+        for bad in ["0x5", "12", "axb", "5x", "-1x2"] {
+            assert!(parse_size(bad).is_err(), "{bad}");
+        }
+    }
+}

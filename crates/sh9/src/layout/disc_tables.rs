@@ -290,31 +290,65 @@ impl Octant {
     }
 }
 
+/// The radial parts `(s, c)` of the centre directions of the octant's
+/// texels (the direction of centre `(X, Y)` is `(s X, s Y, c)`, a function of
+/// `X^2 + Y^2`), `m x m` indexed by `(|a| / 2, |b| / 2)` with `a, b` the
+/// centre's coordinates in `1 / n`, first index the larger: one evaluation
+/// of the map for eight texels.
+struct Centres {
+    m: usize,
+    sc: Vec<(f64, f64)>,
+}
+
+impl Centres {
+    fn new(n: usize, k: &Kernel) -> Self {
+        let m = n.div_ceil(2);
+        let n2 = (n * n) as f64;
+        let odd = (n % 2) as i64;
+        let mut sc = vec![(0.0, 0.0); m * m];
+        fill_rows(&mut sc, m, |ia, row| {
+            let a = 2 * ia as i64 + 1 - odd;
+            let u: Vec<f64> = (0..=ia as i64)
+                .map(|ib| {
+                    let b = 2 * ib + 1 - odd;
+                    (a * a + b * b) as f64 / n2
+                })
+                .collect();
+            let (mut s, mut c) = (vec![0.0; u.len()], vec![0.0; u.len()]);
+            k.radial_many(&u, &mut s, &mut c);
+            for (out, sc) in row.iter_mut().zip(s.into_iter().zip(c)) {
+                *out = sc;
+            }
+        });
+        Self { m, sc }
+    }
+
+    /// The direction of the centre `(a, b) / n`.
+    #[inline]
+    fn dir(&self, a: i64, b: i64, nf: f64) -> [f64; 3] {
+        let (ia, ib) = (
+            (a.unsigned_abs() >> 1) as usize,
+            (b.unsigned_abs() >> 1) as usize,
+        );
+        let (s, c) = self.sc[ia.max(ib) * self.m + ia.min(ib)];
+        [s * (a as f64 / nf), s * (b as f64 / nf), c]
+    }
+}
+
 impl DiscTables {
     pub fn new(n: usize, map: RadialMap) -> Self {
         let k = Kernel::new(map);
         let octant = Octant::new(n, &EdgeTable::new(n, &k));
+        let centres = Centres::new(n, &k);
         let rim = RimDirs::new(n, &k);
         let mut omega = vec![0.0; n * n];
         let mut dirs = vec![[0.0f32; 3]; n * n];
         let nf = n as f64;
-        let n2 = (n * n) as f64;
-        // X and X^2 (in 1/n) of the texel centres, the same for every row.
-        let xs: Vec<f64> = (0..n)
-            .map(|i| (2 * i as i64 + 1 - n as i64) as f64 / nf)
-            .collect();
-        let a2: Vec<i64> = (0..n as i64)
-            .map(|i| (2 * i + 1 - n as i64).pow(2))
-            .collect();
         let mut rows: Vec<(&mut [f64], &mut [[f32; 3]])> =
             omega.chunks_mut(n).zip(dirs.chunks_mut(n)).collect();
         fill_rows(&mut rows, 1, |j, slot| {
             let (om_row, dir_row) = &mut slot[0];
             let b = n as i64 - 2 * j as i64 - 1; // Y of the centre, in 1/n
-            let u: Vec<f64> = a2.iter().map(|a2| (a2 + b * b) as f64 / n2).collect();
-            let mut scratch = vec![0.0; 2 * n];
-            let mut centre = vec![[0.0f64; 3]; n];
-            k.dirs_row(&xs, b as f64 / nf, &u, &mut scratch, &mut centre);
             for i in 0..n {
                 let cell = Cell::new(n, i, j);
                 let place = cell.place(n);
@@ -324,7 +358,7 @@ impl DiscTables {
                 om_row[i] = octant.get(cell);
                 let d = match place {
                     Place::Rim => rim.get(i, j),
-                    _ => centre[i],
+                    _ => centres.dir(2 * i as i64 + 1 - n as i64, b, nf),
                 };
                 dir_row[i] = [d[0] as f32, d[1] as f32, d[2] as f32];
             }

@@ -170,29 +170,20 @@ impl Kernel {
         }
     }
 
-    /// The directions of disc points `(xs[i], y)` with `u[i] = xs[i]^2 +
-    /// y^2 < 1` (one image row), the bits of [`Kernel::dir`]; `scratch`
-    /// holds two batches.
-    pub fn dirs_row(
-        &self,
-        xs: &[f64],
-        y: f64,
-        u: &[f64],
-        scratch: &mut [f64],
-        out: &mut [[f64; 3]],
-    ) {
-        let (a, b) = scratch.split_at_mut(u.len());
+    /// The radial parts `(s, c)` of the direction at each `u = r^2 < 1`
+    /// of a batch: the direction of disc point `(X, Y)` is
+    /// `(s X, s Y, c)`, the bits of [`Kernel::dir`].
+    pub fn radial_many(&self, u: &[f64], s: &mut [f64], c: &mut [f64]) {
         match self.map {
             RadialMap::Angular => {
-                horner_many(&self.sinc, u, a);
-                horner_many(&self.cos, u, &mut b[..u.len()]);
-                for i in 0..u.len() {
-                    out[i] = [a[i] * xs[i], a[i] * y, b[i]];
-                }
+                horner_many(&self.sinc, u, s);
+                horner_many(&self.cos, u, c);
             }
             RadialMap::MirrorBall => {
-                for i in 0..u.len() {
-                    out[i] = self.dir(xs[i], y, u[i]);
+                for ((u, s), c) in u.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
+                    let nz = (1.0 - u).sqrt();
+                    *s = 2.0 * nz;
+                    *c = 2.0 * nz * nz - 1.0;
                 }
             }
         }
@@ -235,13 +226,17 @@ mod tests {
         let u: Vec<f64> = (0..37).map(|i| i as f64 / 37.0).collect();
         let mut h = vec![0.0; u.len()];
         k.h_many(&u, &mut h);
-        let mut scratch = vec![0.0; 2 * u.len()];
-        let mut d = vec![[0.0; 3]; u.len()];
+        let (mut rs, mut rc) = (vec![0.0; u.len()], vec![0.0; u.len()]);
         let xs: Vec<f64> = u.iter().map(|v| v.sqrt() * 0.6).collect();
-        k.dirs_row(&xs, 0.1, &u, &mut scratch, &mut d);
+        for map in [RadialMap::Angular, RadialMap::MirrorBall] {
+            let k = Kernel::new(map);
+            k.radial_many(&u, &mut rs, &mut rc);
+            for i in 0..u.len() {
+                assert_eq!([rs[i] * xs[i], rs[i] * 0.1, rc[i]], k.dir(xs[i], 0.1, u[i]));
+            }
+        }
         for i in 0..u.len() {
             assert_eq!(h[i], k.h(u[i]));
-            assert_eq!(d[i], k.dir(xs[i], 0.1, u[i]));
         }
         assert!((k.g(0.0) - PI * PI).abs() < 1e-14);
     }
