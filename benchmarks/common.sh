@@ -10,7 +10,7 @@ WORK="$(mktemp -d "${TMPDIR:-/tmp}/sh9-bench.XXXXXX")"
 trap 'rm -rf "$WORK"' EXIT
 
 build_release() {
-    (cd "$ROOT" && cargo build --release -q -p sh9-cli --no-default-features) >&2
+    (cd "$ROOT" && cargo build --release -q -p sh9-cli --no-default-features --features codecs) >&2
     SH9="$ROOT/target/release/sh9"
 }
 
