@@ -1,12 +1,16 @@
-//! Small f64 linear algebra for the camera and transforms. Matrices are
+//! Small f64 linear algebra for node transforms and the camera: points and
+//! directions ([`Vec3`]) and 4x4 affine transforms ([`Mat4`]). Matrices are
 //! row-major `m[row][col]` acting on column vectors (`p' = M p`), like
-//! `sh9::Mat4`; [`to_wgsl_cols`] converts to the column-major layout WGSL
-//! expects.
+//! [`sh9::Mat4`]; [`to_wgsl_cols`] converts to the column-major layout WGSL
+//! expects. The 3x3 type and its products, transpose, determinant and
+//! rotations are the core's ([`sh9::frame::Mat3`], [`sh9::frame`],
+//! [`sh9::rotation`]): one 3x3 type for coefficients, environments and
+//! meshes.
+
+use sh9::frame::{self, Mat3};
 
 /// A 4x4 matrix, row-major: `m[row][col]`.
 pub type Mat4 = [[f64; 4]; 4];
-/// A 3x3 matrix, row-major: `m[row][col]`.
-pub type Mat3 = [[f64; 3]; 3];
 /// A point or direction.
 pub type Vec3 = [f64; 3];
 
@@ -17,9 +21,6 @@ pub const IDENTITY4: Mat4 = [
     [0.0, 0.0, 1.0, 0.0],
     [0.0, 0.0, 0.0, 1.0],
 ];
-
-/// The 3x3 identity.
-pub const IDENTITY3: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 /// The product `a b`.
 pub fn mul4(a: &Mat4, b: &Mat4) -> Mat4 {
@@ -32,27 +33,6 @@ pub fn mul4(a: &Mat4, b: &Mat4) -> Mat4 {
     r
 }
 
-/// The product `a b`.
-pub fn mul3(a: &Mat3, b: &Mat3) -> Mat3 {
-    let mut r = [[0.0; 3]; 3];
-    for (i, row) in r.iter_mut().enumerate() {
-        for (j, v) in row.iter_mut().enumerate() {
-            *v = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    r
-}
-
-/// The transpose.
-pub fn transpose3(m: &Mat3) -> Mat3 {
-    std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]))
-}
-
-/// The product `M v`.
-pub fn mul3_vec(m: &Mat3, v: Vec3) -> Vec3 {
-    std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
-}
-
 /// `M (p, 1)` with the perspective divide skipped (affine transforms).
 pub fn transform_point(m: &Mat4, p: Vec3) -> Vec3 {
     std::array::from_fn(|i| m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3])
@@ -63,16 +43,9 @@ pub fn upper3(m: &Mat4) -> Mat3 {
     std::array::from_fn(|i| std::array::from_fn(|j| m[i][j]))
 }
 
-/// The determinant.
-pub fn det3(m: &Mat3) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-}
-
 /// Inverse of a 3x3 matrix, `None` when (nearly) singular.
 pub fn inverse3(m: &Mat3) -> Option<Mat3> {
-    let d = det3(m);
+    let d = sh9::rotation::det(m);
     let scale = m.iter().flatten().fold(0.0f64, |a, &v| a.max(v.abs()));
     if !d.is_finite() || d.abs() <= 1e-12 * scale.powi(3) || scale == 0.0 {
         return None;
@@ -92,7 +65,7 @@ pub fn inverse3(m: &Mat3) -> Option<Mat3> {
 /// embedded in a 4x4 with an identity last row and column.
 pub fn normal_matrix(model: &Mat4) -> Mat4 {
     let u = upper3(model);
-    let n = inverse3(&u).map(|inv| transpose3(&inv)).unwrap_or(u);
+    let n = inverse3(&u).map(|inv| frame::transpose(&inv)).unwrap_or(u);
     let mut r = IDENTITY4;
     for i in 0..3 {
         for j in 0..3 {
@@ -146,24 +119,6 @@ pub fn normalize(a: Vec3) -> Vec3 {
     }
 }
 
-/// Rotation about the y axis by `a` radians (right-handed: +x turns to -z).
-pub fn rot_y(a: f64) -> Mat3 {
-    let (s, c) = a.sin_cos();
-    [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]
-}
-
-/// Rotation about the x axis by `a` radians (+y turns to +z).
-pub fn rot_x(a: f64) -> Mat3 {
-    let (s, c) = a.sin_cos();
-    [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]
-}
-
-/// Rotation about the z axis by `a` radians (+x turns to +y).
-pub fn rot_z(a: f64) -> Mat3 {
-    let (s, c) = a.sin_cos();
-    [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
-}
-
 /// Converts a row-major matrix (`m[row][col]`) to the column-major array of
 /// columns a WGSL `mat4x4<f32>` is laid out as: `out[c][r] = m[r][c]`.
 pub fn to_wgsl_cols(m: &Mat4) -> [[f32; 4]; 4] {
@@ -178,7 +133,7 @@ mod tests {
     fn inverse_round_trip() {
         let m = [[2.0, 0.5, 0.0], [0.1, 1.0, 0.3], [0.0, -0.2, 3.0]];
         let inv = inverse3(&m).unwrap();
-        let p = mul3(&m, &inv);
+        let p = frame::mat3_mul(&m, &inv);
         for (i, row) in p.iter().enumerate() {
             for (j, v) in row.iter().enumerate() {
                 let want = if i == j { 1.0 } else { 0.0 };
@@ -186,17 +141,6 @@ mod tests {
             }
         }
         assert!(inverse3(&[[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]).is_none());
-    }
-
-    #[test]
-    fn rotations_are_right_handed() {
-        let x = [1.0, 0.0, 0.0];
-        let r = mul3_vec(&rot_z(std::f64::consts::FRAC_PI_2), x);
-        assert!((r[1] - 1.0).abs() < 1e-12);
-        let r = mul3_vec(&rot_y(std::f64::consts::FRAC_PI_2), x);
-        assert!((r[2] + 1.0).abs() < 1e-12);
-        let r = mul3_vec(&rot_x(std::f64::consts::FRAC_PI_2), [0.0, 1.0, 0.0]);
-        assert!((r[2] - 1.0).abs() < 1e-12);
     }
 
     #[test]

@@ -14,7 +14,8 @@
 
 use crate::camera::Camera;
 use crate::error::RenderError;
-use crate::math::{self, Mat3};
+use crate::math;
+use sh9::frame::{self, Mat3};
 use sh9::layout::{EnvLayout, Layout};
 use sh9::ImageView;
 
@@ -70,7 +71,7 @@ impl EnvMap {
             height: self.height,
             data: &self.data,
         };
-        let local = math::mul3_vec(&math::transpose3(rotation), d);
+        let local = frame::mat3_mul_vec(&frame::transpose(rotation), d);
         sh9::layout::sample_bilinear(&view, &self.layout, math::normalize(local))
     }
 }

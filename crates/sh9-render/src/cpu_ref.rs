@@ -24,7 +24,7 @@ pub struct SphereRef<'a> {
     /// Lighting coefficients (already rotated, if the environment is).
     pub coeffs: &'a ShCoeffs,
     /// The environment rotation, for the background lookup.
-    pub rotation: math::Mat3,
+    pub rotation: sh9::frame::Mat3,
     /// What the rays that miss the sphere see.
     pub background: &'a Background,
     /// Linear multiplier before tone mapping.

@@ -59,7 +59,7 @@ impl Uniforms {
         tonemap: u32,
         flags: u32,
     ) -> Self {
-        let mirrored = math::det3(&math::upper3(model)) < 0.0;
+        let mirrored = sh9::rotation::det(&math::upper3(model)) < 0.0;
         Uniforms {
             view_proj: math::to_wgsl_cols(view_proj),
             model: math::to_wgsl_cols(model),

@@ -1,6 +1,7 @@
 //! Rotating the environment: one matrix for the lighting and the background.
 
 use sh9::frame::{mat3_mul, transform, Mat3};
+use sh9::rotation::{rot_x, rot_y};
 use sh9::ShCoeffs;
 
 /// `R = R_y(yaw) R_x(pitch)`, row-major: the environment is first tilted
@@ -8,11 +9,7 @@ use sh9::ShCoeffs;
 /// and right-handed (positive yaw takes +z toward +x). A feature of the map
 /// at direction `v` appears at `R v`.
 pub fn rotation_matrix(yaw_deg: f64, pitch_deg: f64) -> Mat3 {
-    let (sy, cy) = yaw_deg.to_radians().sin_cos();
-    let (sp, cp) = pitch_deg.to_radians().sin_cos();
-    let ry: Mat3 = [[cy, 0.0, sy], [0.0, 1.0, 0.0], [-sy, 0.0, cy]];
-    let rx: Mat3 = [[1.0, 0.0, 0.0], [0.0, cp, -sp], [0.0, sp, cp]];
-    mat3_mul(&ry, &rx)
+    mat3_mul(&rot_y(yaw_deg.to_radians()), &rot_x(pitch_deg.to_radians()))
 }
 
 /// Coefficients of the environment rotated by `R`: `L'(d) = L(R^T d)`,

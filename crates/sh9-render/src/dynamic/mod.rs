@@ -69,9 +69,8 @@ pub struct EnvFrame {
 impl EnvFrame {
     /// The rotation of this frame, row-major (for `sh9::rotation::rotate`
     /// and the background lookup).
-    pub fn rotation(&self) -> crate::math::Mat3 {
-        let (s, c) = self.yaw.sin_cos();
-        [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]
+    pub fn rotation(&self) -> sh9::frame::Mat3 {
+        sh9::rotation::rot_y(self.yaw)
     }
 
     /// The shader's parameters for a map `w x h`.

@@ -3,9 +3,9 @@
 
 use crate::background::Background;
 use crate::camera::OrbitCamera;
-use crate::math::{self, Mat3};
 use crate::pipeline::Shading;
 use crate::tonemap::ToneMap;
+use sh9::frame::{self, Mat3};
 use sh9::ShCoeffs;
 
 /// What the renderer produces.
@@ -44,7 +44,7 @@ impl Lighting {
     pub fn from_coeffs(c: &ShCoeffs) -> Lighting {
         Lighting {
             matrices: sh9::irradiance::matrices(c),
-            rotation: math::IDENTITY3,
+            rotation: frame::IDENTITY,
         }
     }
 
