@@ -40,7 +40,13 @@ cd fuzz
 # 10 s is a hang.
 features=()
 case "$target" in obj|gltf|glb) features=(--features mesh) ;; esac
+# A dictionary of the format's tokens (fuzz/dict/TARGET.dict) where there is
+# one: glTF keys and enums, GLB magics, OBJ statements.
+dict=()
+[ -f "dict/$target.dict" ] && dict=(-dict="dict/$target.dict")
+# One process, one job (the machine is shared): libFuzzer's default; -jobs
+# and -workers are left out so its summary stays on stderr.
 exec nice -n 19 cargo +nightly fuzz run "${features[@]}" "$target" \
   "corpus-new/$target" "corpus/$target" -- \
   -max_total_time="$secs" -rss_limit_mb=4096 -malloc_limit_mb=4096 -timeout=10 \
-  -artifact_prefix="artifacts/$target/" -print_final_stats=1
+  "${dict[@]}" -artifact_prefix="artifacts/$target/" -print_final_stats=1

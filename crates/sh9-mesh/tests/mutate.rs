@@ -102,8 +102,8 @@ fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// The committed seeds of one fuzz target.
-fn corpus(target: &str) -> Vec<Vec<u8>> {
+/// The committed seeds of one fuzz target, with their file names.
+fn named_corpus(target: &str) -> Vec<(String, Vec<u8>)> {
     let dir = repo().join("fuzz/corpus").join(target);
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
@@ -111,7 +111,25 @@ fn corpus(target: &str) -> Vec<Vec<u8>> {
         .collect();
     files.sort();
     assert!(!files.is_empty(), "no seeds in {}", dir.display());
-    files.iter().map(|p| std::fs::read(p).unwrap()).collect()
+    files
+        .iter()
+        .map(|p| {
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read(p).unwrap())
+        })
+        .collect()
+}
+
+/// The seeds' bytes only.
+fn corpus(target: &str) -> Vec<Vec<u8>> {
+    named_corpus(target).into_iter().map(|(_, b)| b).collect()
+}
+
+/// Whether a seed is one the loader must refuse: a hostile case of
+/// docs/robustness.md or a fuzz finding (`hostile_*`), or a file whose
+/// references cannot be read from bytes (`refused_*`).
+fn must_be_refused(name: &str) -> bool {
+    name.starts_with("hostile_") || name.starts_with("refused_")
 }
 
 fn count(var: &str, default: usize) -> usize {
@@ -180,10 +198,19 @@ fn run(targets: &[&str], n: usize, seed: u64) -> (usize, usize) {
 
 #[test]
 fn replays_the_fuzz_corpus() {
-    // Every seed is a valid file: it loads.
+    // A valid seed loads; a hostile one (or a past finding) is refused with
+    // one line naming the file (`load` checks the message), never a panic.
+    count_panics();
     for t in ["hdr", "exr", "pfm", "png", "obj", "gltf", "glb"] {
-        for (i, s) in corpus(t).iter().enumerate() {
-            load(t, s).unwrap_or_else(|e| panic!("{t} seed {i}: {e}"));
+        for (name, s) in named_corpus(t) {
+            let before = PANICS.with(Cell::get);
+            let r = load(t, &s);
+            assert_eq!(PANICS.with(Cell::get), before, "{t} seed {name} panicked");
+            if must_be_refused(&name) {
+                assert!(r.is_err(), "{t} seed {name} loaded but must be refused");
+            } else {
+                r.unwrap_or_else(|e| panic!("{t} seed {name}: {e}"));
+            }
         }
     }
 }
