@@ -140,6 +140,7 @@ pub(crate) fn sanitize_rows(data: &mut [f32], width: usize) -> PixelReport {
     report
 }
 
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 impl PixelReport {
     /// Adds the report of rows starting at image row `y0` (pieces may come
     /// in any order: the first positions stay the first in row-major order).

@@ -170,6 +170,7 @@ pub fn check_exposure(exposure: f64) -> Result<(), LoadError> {
 /// need the whole image (refusing NaN/Inf, the negative-pixel warning, an
 /// overflowing exposure) are taken by [`RowPolicy::finish`] from the totals,
 /// with the whole-image path's messages and precedence.
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 #[derive(Debug)]
 pub(crate) struct RowPolicy {
     policy: PixelPolicy,
@@ -179,6 +180,7 @@ pub(crate) struct RowPolicy {
     overflow: usize,
 }
 
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
 impl RowPolicy {
     pub fn new(policy: PixelPolicy, exposure: f64, width: usize) -> Self {
         Self {
