@@ -129,6 +129,7 @@ def project_files(
     sanitize: bool = False,
     workers: Optional[int] = None,
     progress: bool = False,
+    max_pixels: Optional[int] = None,
 ) -> List[FileResult]:
     """Projects many environment-map files in parallel, on all cores.
 
@@ -137,6 +138,9 @@ def project_files(
     ``frame``, ``exposure``, ``sanitize`` apply to every file (``layout=None``
     detects each file's layout). ``workers``: number of threads (``None``:
     one per core). ``progress``: print a progress line to ``sys.stderr``.
+    ``max_pixels``: refuse images with more pixels than this before decoding
+    them (``None``: 16384 x 8192, the CLI's ``--max-pixels`` default); a file
+    above it gets an ``error``, the others go on.
 
     The files are read and projected by the Rust core with the GIL released.
     Returns one ``FileResult`` per path, in input order; a file that fails
@@ -154,6 +158,7 @@ def project_files(
         sanitize=sanitize,
         workers=workers,
         progress=progress,
+        max_pixels=max_pixels,
     )
     return [_result(name, row) for name, row in zip(names, rows)]
 

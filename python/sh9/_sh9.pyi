@@ -19,7 +19,7 @@ LAYOUTS: List[str]
 FRAMES: List[str]
 EXPORT_FORMATS: List[str]
 
-def load(path: _Path) -> _F32:
+def load(path: _Path, max_pixels: Optional[int] = None) -> _F32:
     """Reads an image file (Radiance .hdr, OpenEXR, PFM, PNG, JPEG; the format
     is found from the content) as linear RGB.
 
@@ -67,7 +67,7 @@ def project(image: _Array, layout: Optional[str] = None, frame: str = "probe", e
     """
     ...
 
-def project_file(path: _Path, layout: Optional[str] = None, frame: str = "probe", exposure: float = 1.0, sanitize: bool = False, bands: int = 3) -> _F64:
+def project_file(path: _Path, layout: Optional[str] = None, frame: str = "probe", exposure: float = 1.0, sanitize: bool = False, bands: int = 3, max_pixels: Optional[int] = None) -> _F64:
     """The nine RGB lighting coefficients of an environment-map file — the
     numbers ``sh9 coeffs --json FILE`` prints, from the same code.
 
@@ -85,7 +85,7 @@ def project_file(path: _Path, layout: Optional[str] = None, frame: str = "probe"
     """
     ...
 
-def _project_files(paths: Sequence[_Path], layout: Optional[str] = None, frame: str = "probe", exposure: float = 1.0, sanitize: bool = False, workers: Optional[int] = None, progress: bool = False) -> List[Tuple[Optional[_F64], float, str, int, int, List[str], Optional[str], Optional[str]]]:
+def _project_files(paths: Sequence[_Path], layout: Optional[str] = None, frame: str = "probe", exposure: float = 1.0, sanitize: bool = False, workers: Optional[int] = None, progress: bool = False, max_pixels: Optional[int] = None) -> List[Tuple[Optional[_F64], float, str, int, int, List[str], Optional[str], Optional[str]]]:
     """Loads and projects every path in parallel (internal; `sh9.project_files`
     wraps it). Returns one tuple per path, in input order:
     `(coeffs or None, solid_angle_sum, layout, width, height, warnings,

@@ -47,13 +47,14 @@ def project_files(
     exposure: float = 1.0,
     sanitize: bool = False,
     workers: Optional[int] = None,
+    max_pixels: Optional[int] = None,
     **submit_kwargs: Any,
 ) -> List[FileResult]:
     """``sh9.project_files`` on a Dask cluster, ``chunk_size`` files per task.
 
     ``client``: a ``distributed.Client`` (``Client("tcp://scheduler:8786")``
     for a running cluster, ``Client(LocalCluster(...))`` for a test).
-    ``layout``, ``frame``, ``exposure``, ``sanitize``: as for
+    ``layout``, ``frame``, ``exposure``, ``sanitize``, ``max_pixels``: as for
     ``sh9.project_files``; ``workers``: threads per task on the worker
     (``None``: all its cores). Extra keyword arguments go to
     ``client.map`` (``resources=``, ``priority=``...). Blocks until every
@@ -64,7 +65,12 @@ def project_files(
     names = [os.fspath(p) for p in paths]
     chunks = [names[i : i + chunk_size] for i in range(0, len(names), chunk_size)]
     options: Dict[str, Any] = dict(
-        layout=layout, frame=frame, exposure=exposure, sanitize=sanitize, workers=workers
+        layout=layout,
+        frame=frame,
+        exposure=exposure,
+        sanitize=sanitize,
+        workers=workers,
+        max_pixels=max_pixels,
     )
     futures = client.map(
         _chunk, chunks, options=options, pure=False, **submit_kwargs

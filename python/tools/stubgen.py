@@ -37,19 +37,21 @@ EXPORT_FORMATS: List[str]
 '''
 
 SIGNATURES = {
-    "load": "def load(path: _Path) -> _F32:",
+    "load": "def load(path: _Path, max_pixels: Optional[int] = None) -> _F32:",
     "project": (
         "def project(image: _Array, layout: Optional[str] = None, frame: str = \"probe\", "
         "exposure: float = 1.0, sanitize: bool = False, bands: int = 3) -> _F64:"
     ),
     "project_file": (
         "def project_file(path: _Path, layout: Optional[str] = None, frame: str = \"probe\", "
-        "exposure: float = 1.0, sanitize: bool = False, bands: int = 3) -> _F64:"
+        "exposure: float = 1.0, sanitize: bool = False, bands: int = 3, "
+        "max_pixels: Optional[int] = None) -> _F64:"
     ),
     "_project_files": (
         "def _project_files(paths: Sequence[_Path], layout: Optional[str] = None, "
         "frame: str = \"probe\", exposure: float = 1.0, sanitize: bool = False, "
-        "workers: Optional[int] = None, progress: bool = False) -> List[Tuple[Optional[_F64], "
+        "workers: Optional[int] = None, progress: bool = False, "
+        "max_pixels: Optional[int] = None) -> List[Tuple[Optional[_F64], "
         "float, str, int, int, List[str], Optional[str], Optional[str]]]:"
     ),
     "_bench_core": (

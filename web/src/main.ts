@@ -181,7 +181,10 @@ function loadBytes(bytes: ArrayBuffer, name: string): void {
   pendingLoad = nextId++;
   const layout = ($('layout') as HTMLSelectElement).value || undefined;
   const sanitize = ($('sanitize') as HTMLInputElement).checked;
-  send({ type: 'load', id: pendingLoad, bytes, name, layout, sanitize, yaw: app.yaw, pitch: app.pitch }, [bytes]);
+  // Empty or not a positive number: the decoder's default limit.
+  const limit = Number(($('max-pixels') as HTMLInputElement).value);
+  const maxPixels = Number.isFinite(limit) && limit >= 1 ? limit : undefined;
+  send({ type: 'load', id: pendingLoad, bytes, name, layout, sanitize, maxPixels, yaw: app.yaw, pitch: app.pitch }, [bytes]);
 }
 
 function onEdit(i: number, ch: number, v: number): void {
@@ -222,7 +225,7 @@ function wireControls(): void {
     const f = e.dataTransfer?.files?.[0];
     if (f) void loadFile(f);
   });
-  for (const id of ['layout', 'sanitize'])
+  for (const id of ['layout', 'sanitize', 'max-pixels'])
     $(id).addEventListener('change', () => {
       if (lastMap) loadBytes(lastMap.bytes, lastMap.name);
     });

@@ -21,7 +21,7 @@ export const BG_H = 512;
 export const LIGHT_GRID = 64;
 
 export type Request =
-  | { type: 'load'; id: number; bytes: ArrayBuffer; name: string; layout?: string; sanitize: boolean; yaw: number; pitch: number }
+  | { type: 'load'; id: number; bytes: ArrayBuffer; name: string; layout?: string; sanitize: boolean; maxPixels?: number; yaw: number; pitch: number }
   | { type: 'embedded'; id: number; yaw: number; pitch: number }
   | { type: 'exact'; id: number; yaw: number; pitch: number }
   | { type: 'bench'; id: number; bytes: ArrayBuffer; name: string; width: number; height: number; runs: number };

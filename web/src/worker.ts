@@ -27,7 +27,7 @@ async function handle(req: Request): Promise<void> {
   await loadWasm();
   switch (req.type) {
     case 'load': {
-      const m = EnvMap.decode(new Uint8Array(req.bytes), req.name, req.layout, req.sanitize);
+      const m = EnvMap.decode(new Uint8Array(req.bytes), req.name, req.layout, req.sanitize, req.maxPixels);
       loaded(req.id, m, req.yaw, req.pitch);
       break;
     }
