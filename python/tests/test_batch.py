@@ -130,3 +130,16 @@ def test_ctrl_c_cancels(probes: List[Path], tmp_path: Path, what: str) -> None:
     # (the brute-force sum); cancelling waits only for the pieces in
     # progress (a file, 16 normals per worker): well under 10 s.
     assert waited < 10, waited
+
+
+def test_max_pixels_refuses_the_file_above_it_and_keeps_the_others(probes: List[Path]) -> None:
+    # Regression (issue 10): project_files had no max_pixels. The 512x256
+    # probe (131072 pixels) is above a limit of 100000 and at a limit of
+    # exactly its size.
+    small = [p for p in probes if "512x256" in p.name]
+    assert small, "the 512x256 latlong probe is in the shared probes"
+    results = sh9.project_files([small[0]], max_pixels=100_000)
+    assert results[0].coeffs is None
+    assert results[0].error is not None and "max_pixels=" in results[0].error
+    ok = sh9.project_files([small[0]], max_pixels=512 * 256)
+    assert ok[0].error is None and ok[0].coeffs is not None

@@ -32,14 +32,18 @@ pub fn output_kind_for(path: &Path) -> Result<OutputKind, RenderError> {
 /// # Errors
 /// [`RenderError::Invalid`] for an extension other than `.png`/`.exr` or
 /// one that does not match how the image was rendered;
-/// [`RenderError::Output`] when writing fails (the target is untouched).
+/// [`RenderError::Output`] when writing fails or a float image holds a NaN
+/// or infinite sample (the target is untouched).
 pub fn save(img: &RenderedImage, path: &Path) -> Result<(), RenderError> {
     let want = output_kind_for(path)?;
     let (w, h) = (img.width as usize, img.height as usize);
     let r = match (&img.data, want) {
         (ImageData::Rgba8(d), OutputKind::Srgb8) => sh9_io::save_rgba8_png(path, w, h, d),
         (ImageData::RgbaF32(d), OutputKind::LinearFloat) => {
-            sh9_io::save_rgba_f32_exr(path, w, h, d)
+            // No NaN/Inf render is written (issue 10): a huge --exposure or
+            // lighting beyond f32 is an error, not a NaN image.
+            sh9_io::check_finite_samples(&path.display().to_string(), d, 4, w)
+                .and_then(|()| sh9_io::save_rgba_f32_exr(path, w, h, d))
         }
         _ => {
             return Err(RenderError::Invalid(format!(
