@@ -101,19 +101,23 @@ pub(crate) fn to_probe(c: &ShCoeffs, frame: &str) -> Result<ShCoeffs, Error> {
     Ok(sh9::frame::convert(c, parse_frame(frame)?, Frame::Probe))
 }
 
-/// An irradiance environment map: E (or E/pi) at the direction of every
-/// texel, by the core's ``sh9::irrmap`` (the code of ``sh9 irradiance``).
+/// An irradiance environment map: E (or E/pi, or the radiance
+/// reconstruction) at the direction of every texel, by the core's
+/// ``sh9::irrmap`` and ``sh9::sh::map`` (the code of ``sh9 irradiance``).
 ///
 /// ``coeffs``: ``(9, 3)`` raw L_lm in ``frame`` (``"probe"`` or
-/// ``"threejs"``). ``layout``: ``"latlong"``, ``"angular"``,
+/// ``"threejs"``), or ``(N*N, 3)`` for any number of bands N
+/// (``project(..., bands=N)``; E with the exact ``A_l`` of every l). ``layout``: ``"latlong"``, ``"angular"``,
 /// ``"mirrorball"``, ``"vcross"``, ``"hcross"`` or ``"faces"``; ``size``: its
 /// characteristic size (a latlong's height, so ``2*size x size``; the side
 /// of a square probe; a cube face's edge: vcross ``3*size x 4*size``, hcross
 /// ``4*size x 3*size``, faces ``size x 6*size``). Texel directions are those
 /// of the layout in the probe frame (see the README's Conventions).
 /// ``quantity``: ``"irradiance"`` (E, radiance unit x sr; pi L under a
-/// constant environment L) or ``"radiance"`` (E / pi: the radiance of a
-/// white Lambertian surface, what many engines store).
+/// constant environment L), ``"radiance"`` (E / pi: the radiance of a
+/// white Lambertian surface, what many engines store) or
+/// ``"reconstruction"`` (``sum L_lm Y_lm``: the environment itself as the
+/// bands hold it, what ``radiance()`` evaluates at given directions).
 ///
 /// Returns float32 ``(H, W, 3)``, row 0 at the top, 0 in texels that hold
 /// no direction (outside a probe's disc, the empty parts of a cross). The
@@ -128,15 +132,20 @@ pub fn irradiance_map<'py>(
     frame: &str,
     quantity: &str,
 ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
-    let c = to_probe(&arrays::coeffs(py, coeffs)?, frame)?;
+    let other = arrays::other_bands(py, coeffs)?;
+    let c = match &other {
+        Some(cn) => sh9::sh::rotate::convert_frame(cn, parse_frame(frame)?, Frame::Probe),
+        None => sh9::sh::ShN::from_nine(&to_probe(&arrays::coeffs(py, coeffs)?, frame)?),
+    };
     let l = layout_of_size(layout, size)?;
     let q = Quantity::from_name(quantity).ok_or_else(|| {
         Error::value(format!(
-            "unknown quantity '{quantity}' (expected irradiance or radiance)"
+            "unknown quantity '{quantity}' (expected irradiance, radiance or reconstruction)"
         ))
     })?;
     let (w, h) = (l.width(), l.height());
-    let data = py.detach(|| sh9::irrmap::irradiance_image(&c, &l, q));
+    // Three bands: sh9::irrmap itself (sh9::sh::map delegates to it).
+    let data = py.detach(|| sh9::sh::map::image(&c, &l, q));
     arrays::array_out(py, data, &[h, w, 3])
 }
 

@@ -9,9 +9,16 @@
 //! with `{` is a JSON document; anything else is refused with a message
 //! saying what is expected. Missing and unreadable files are worded by
 //! sh9-io, as for every other subcommand.
+//!
+//! Any number of bands: a JSON document carries its own band count
+//! (`bands`, checked against its rows by `output::read_coeffs_json`); a
+//! map is projected onto `--bands N` (default 3, the nine-coefficient
+//! path). `--bands` below a document's count keeps its first bands; above
+//! it is refused (the document does not hold them).
 
 use crate::error::{CliError, Result};
 use crate::input::{load_env, EnvArgs};
+use sh9::sh::ShN;
 use sh9::{Frame, ShCoeffs};
 use std::path::Path;
 
@@ -19,7 +26,8 @@ use std::path::Path;
 pub struct CoeffsInput {
     /// The path, `faces:DIR` or `embedded:...`, for messages and outputs.
     pub name: String,
-    pub coeffs: ShCoeffs,
+    /// N bands: the document's, or `--bands` of a map (3 by default).
+    pub coeffs: ShN,
     /// Warnings of the map's loading (LDR input, negative pixels...).
     pub warnings: Vec<String>,
 }
@@ -44,11 +52,11 @@ fn not_coefficients(name: &str) -> CliError {
     ))
 }
 
-/// A coefficients JSON file only (`sh9 render --coeffs`), converted to the
-/// probe frame.
-// Only `sh9 render` reads it: unused in a binary without the `gpu` feature.
-#[cfg_attr(not(feature = "gpu"), allow(dead_code))]
-pub fn read_coeffs_file(path: &Path) -> Result<ShCoeffs> {
+/// A coefficients JSON file only (`sh9 render --coeffs`, `sh9 fit
+/// --prior`), converted to the probe frame: its first nine coefficients
+/// (bands l <= 2, what those commands use), and a warning when the
+/// document holds more bands than that.
+pub fn read_nine_file(path: &Path, what: &str) -> Result<(ShCoeffs, Option<String>)> {
     let name = path.display().to_string();
     let bytes = read(path)?;
     if !is_json(&bytes) {
@@ -57,7 +65,14 @@ pub fn read_coeffs_file(path: &Path) -> Result<ShCoeffs> {
         )));
     }
     let text = String::from_utf8(bytes).map_err(|_| not_coefficients(&name))?;
-    crate::output::read_coeffs_json(&text, &name)
+    let c = crate::output::read_coeffs_json(&text, &name)?;
+    let warning = (c.bands() > 3).then(|| {
+        format!(
+            "{name}: holds {} bands; {what} uses bands l <= 2 (its first nine coefficients)",
+            c.bands()
+        )
+    });
+    Ok((c.nine(), warning))
 }
 
 /// The map flags were given for a JSON input, where they mean nothing.
@@ -75,8 +90,12 @@ fn map_flags_given(env: &EnvArgs) -> Option<&'static str> {
 
 /// Coefficients of `path`: a JSON document or a map (see the module
 /// comment). `None` without `--faces` is the embedded default map, as for
-/// `sh9 coeffs`.
-pub fn load_coeffs(path: Option<&Path>, env: &EnvArgs) -> Result<CoeffsInput> {
+/// `sh9 coeffs`. `bands`: `--bands`, if given.
+pub fn load_coeffs(
+    path: Option<&Path>,
+    env: &EnvArgs,
+    bands: Option<usize>,
+) -> Result<CoeffsInput> {
     if let Some(p) = path.filter(|p| !p.is_dir()) {
         let name = p.display().to_string();
         let bytes = read(p)?;
@@ -92,18 +111,45 @@ pub fn load_coeffs(path: Option<&Path>, env: &EnvArgs) -> Result<CoeffsInput> {
                 )));
             }
             let text = String::from_utf8(bytes).map_err(|_| not_coefficients(&name))?;
+            let c = crate::output::read_coeffs_json(&text, &name)?;
             return Ok(CoeffsInput {
-                coeffs: crate::output::read_coeffs_json(&text, &name)?,
+                coeffs: with_bands(c, bands, &name)?,
                 name,
                 warnings: Vec::new(),
             });
         }
     }
     let input = load_env(path, env)?;
-    let r = crate::cmd::coeffs::compute(input, Frame::Probe, env.exposure, None)?;
-    Ok(CoeffsInput {
-        name: r.input.name,
-        coeffs: r.coeffs,
-        warnings: r.input.warnings,
-    })
+    match bands.unwrap_or(3) {
+        3 => {
+            let r = crate::cmd::coeffs::compute(input, Frame::Probe, env.exposure, None)?;
+            Ok(CoeffsInput {
+                name: r.input.name,
+                coeffs: ShN::from_nine(&r.coeffs),
+                warnings: r.input.warnings,
+            })
+        }
+        n => {
+            let c = crate::output::project_bands(&input, env.exposure, n)?;
+            Ok(CoeffsInput {
+                name: input.name,
+                coeffs: c,
+                warnings: input.warnings,
+            })
+        }
+    }
+}
+
+/// A document's coefficients cut to `--bands` (fewer bands: the first
+/// ones; more than it holds: refused).
+fn with_bands(c: ShN, bands: Option<usize>, name: &str) -> Result<ShN> {
+    match bands {
+        Some(n) if n > c.bands() => Err(CliError::usage(format!(
+            "--bands {n}: {name} holds {} bands (l <= {}); project the map again with --bands {n}",
+            c.bands(),
+            c.bands() - 1
+        ))),
+        Some(n) if n < c.bands() => c.with_bands(n).map_err(|e| CliError::usage(e.to_string())),
+        _ => Ok(c),
+    }
 }

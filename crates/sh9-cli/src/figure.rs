@@ -215,7 +215,7 @@ pub fn compare_figure(c: &Comparison) -> Canvas {
     let xs = [gap, 2 * gap + pw, 3 * gap + 2 * pw];
     let titles = [
         "EXACT: SUM OVER ALL TEXELS".to_string(),
-        "FROM 9 COEFFICIENTS (SH)".to_string(),
+        format!("FROM {} COEFFICIENTS (SH)", c.bands * c.bands),
         "(E_SH - E) / PHI, LUMINANCE".to_string(),
     ];
     for (x, t) in xs.iter().zip(&titles) {
@@ -274,10 +274,11 @@ pub fn compare_figure(c: &Comparison) -> Canvas {
         xs[0],
         ly + 2 * line,
         &format!(
-            "TIME: SH {:.2} MS, EXACT {:.0} MS: {:.0}X FASTER (RH2001: T/9 = {:.0}X)",
+            "TIME: SH {:.2} MS, EXACT {:.0} MS: {:.0}X FASTER (RH2001: T/{} = {:.0}X)",
             1e3 * c.sh_s(),
             1e3 * c.exact_s(),
             c.exact_s() / c.sh_s(),
+            c.bands * c.bands,
             c.predicted_ratio()
         ),
         s,

@@ -4,6 +4,7 @@
 
 use crate::error::{CliError, Result};
 use serde_json::{json, Value};
+use sh9::sh::ShN;
 use sh9::{basis, Frame, ShCoeffs};
 
 pub const SCHEMA: &str = "sh9.coeffs/1";
@@ -62,21 +63,61 @@ pub fn project(input: &crate::input::EnvInput, exposure: f64) -> Result<ShCoeffs
     Ok(c)
 }
 
+/// `bands` bands of a loaded map (probe frame): three through [`project`]
+/// (the nine-coefficient path, bit for bit); others by `sh9::sh::project`,
+/// checked as [`check_coeffs`] checks the nine, every band finite within
+/// 32-bit floats.
+pub fn project_bands(
+    input: &crate::input::EnvInput,
+    exposure: f64,
+    bands: usize,
+) -> Result<ShN> {
+    if bands == 3 {
+        return project(input, exposure).map(|c| ShN::from_nine(&c));
+    }
+    let c = sh9::sh::project(&input.view(), &input.layout, bands)
+        .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
+    check_coeffs(&input.name, &c.nine(), exposure)?;
+    if let Some(v) = c
+        .c
+        .iter()
+        .flatten()
+        .find(|v| !(v.is_finite() && v.abs() <= f64::from(f32::MAX)))
+    {
+        return Err(CliError::runtime(format!(
+            "{}: a coefficient is {}, beyond 32-bit floats: the pixel sums overflow",
+            input.name,
+            crate::num::sig(*v, 3)
+        )));
+    }
+    Ok(c)
+}
+
 /// The paper-style rows of the nine coefficients and the three 4x4
 /// irradiance matrices: the body of every coefficients table.
 pub fn coeffs_table(c: &ShCoeffs) -> String {
+    let rows: Vec<(String, [f64; 3])> = basis::NAMES
+        .iter()
+        .zip(c.c.iter())
+        .map(|(n, r)| (n.to_string(), *r))
+        .collect();
+    rows_table(&rows, c)
+}
+
+/// Named coefficient rows (any number of bands) and the 4x4 irradiance
+/// matrices of `nine` (bands l <= 2).
+pub fn rows_table(rows: &[(String, [f64; 3])], nine: &ShCoeffs) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
     let _ = writeln!(s, "{:>6} {:>12} {:>12} {:>12}", "", "R", "G", "B");
-    for (i, name) in basis::NAMES.iter().enumerate() {
-        let v = c.c[i];
+    for (name, v) in rows {
         let _ = writeln!(s, "{name:>6} {:>12.6} {:>12.6} {:>12.6}", v[0], v[1], v[2]);
     }
     let _ = writeln!(
         s,
         "Irradiance matrices (E(n) = n^T M n, n = (x, y, z, 1), RH2001 eq. 12):"
     );
-    for (ch, m) in ["R", "G", "B"].iter().zip(sh9::matrices(c).iter()) {
+    for (ch, m) in ["R", "G", "B"].iter().zip(sh9::matrices(nine).iter()) {
         for (k, row) in m.iter().enumerate() {
             let lead = if k == 0 { *ch } else { " " };
             let _ = writeln!(
@@ -108,47 +149,101 @@ pub fn convention_fields(frame: Frame) -> serde_json::Map<String, Value> {
 }
 
 /// Reads a coefficients JSON written by `sh9 coeffs --json` (or any
-/// document with `coefficients` as 9 x 3 numbers), returning the raw L_lm
-/// converted to the probe frame.
-pub fn read_coeffs_json(text: &str, name: &str) -> Result<ShCoeffs> {
+/// document with `coefficients` as N^2 x 3 numbers), returning the raw L_lm
+/// converted to the probe frame. The band count N is the document's
+/// `bands` field, checked against the number of rows (and `order`, when
+/// present, against sh9's order); a document without `bands` (written
+/// before it existed) is N = 3 and must have 9 rows.
+pub fn read_coeffs_json(text: &str, name: &str) -> Result<ShN> {
     let v: Value = serde_json::from_str(text)
         .map_err(|e| CliError::runtime(format!("{name}: not valid JSON: {e}")))?;
+    let bad = |m: String| CliError::runtime(format!("{name}: {m}"));
     let rows = v
         .get("coefficients")
         .and_then(|c| c.as_array())
         .ok_or_else(|| {
-            CliError::runtime(format!("{name}: no 'coefficients' array (9 rows of R,G,B)"))
+            bad("no 'coefficients' array (N^2 rows of R,G,B; 9 for three bands)".into())
         })?;
-    if rows.len() != 9 {
-        return Err(CliError::runtime(format!(
-            "{name}: 'coefficients' has {} rows, expected 9",
-            rows.len()
-        )));
+    let bands = document_bands(&v, rows.len()).map_err(bad)?;
+    if let Some(order) = v.get("order") {
+        check_order(order, bands).map_err(bad)?;
     }
-    let mut c = ShCoeffs::zero();
+    let mut c = ShN::zero(bands).map_err(|e| bad(e.to_string()))?;
     for (i, row) in rows.iter().enumerate() {
-        let vals = row.as_array().filter(|r| r.len() == 3).ok_or_else(|| {
-            CliError::runtime(format!("{name}: coefficient row {i} is not 3 numbers"))
-        })?;
+        let vals = row
+            .as_array()
+            .filter(|r| r.len() == 3)
+            .ok_or_else(|| bad(format!("coefficient row {i} is not 3 numbers")))?;
         for ch in 0..3 {
             c.c[i][ch] = vals[ch].as_f64().filter(|x| x.is_finite()).ok_or_else(|| {
-                CliError::runtime(format!(
-                    "{name}: coefficient row {i} channel {ch} is not a finite number"
+                bad(format!(
+                    "coefficient row {i} channel {ch} is not a finite number"
                 ))
             })?;
         }
     }
     if let Some(values) = v.get("values").and_then(|x| x.as_str()) {
         if values != "raw" {
-            return Err(CliError::runtime(format!(
-                "{name}: holds '{values}' values; sh9 reads raw L_lm (write them with `sh9 coeffs --json`)"
+            return Err(bad(format!(
+                "holds '{values}' values; sh9 reads raw L_lm (write them with `sh9 coeffs --json`)"
             )));
         }
     }
     let frame = match v.get("frame").and_then(|f| f.as_str()) {
         None => Frame::Probe,
-        Some(f) => Frame::from_name(f)
-            .ok_or_else(|| CliError::runtime(format!("{name}: unknown frame '{f}'")))?,
+        Some(f) => Frame::from_name(f).ok_or_else(|| bad(format!("unknown frame '{f}'")))?,
     };
-    Ok(sh9::frame::convert(&c, frame, Frame::Probe))
+    Ok(sh9::sh::rotate::convert_frame(&c, frame, Frame::Probe))
+}
+
+/// The band count of a document with `len` coefficient rows.
+fn document_bands(v: &Value, len: usize) -> std::result::Result<usize, String> {
+    match v.get("bands") {
+        None if len == 9 => Ok(3),
+        None => Err(format!(
+            "'coefficients' has {len} rows; a document without 'bands' holds the nine of three bands (N bands hold N^2 rows, with \"bands\": N)"
+        )),
+        Some(b) => {
+            let n = b
+                .as_u64()
+                .filter(|n| (1..=sh9::sh::MAX_BANDS as u64).contains(n))
+                .ok_or_else(|| {
+                    format!(
+                        "'bands' is {b}; expected a whole number from 1 to {}",
+                        sh9::sh::MAX_BANDS
+                    )
+                })? as usize;
+            if n * n != len {
+                return Err(format!(
+                    "'bands' is {n} ({} rows) but 'coefficients' has {len} rows",
+                    n * n
+                ));
+            }
+            Ok(n)
+        }
+    }
+}
+
+/// `order`, when a document has it, must be sh9's names in sh9's order
+/// (index l(l+1)+m), one per row: another order would be read wrongly.
+fn check_order(order: &Value, bands: usize) -> std::result::Result<(), String> {
+    let names = order
+        .as_array()
+        .ok_or("'order' is not an array of coefficient names")?;
+    if names.len() != bands * bands {
+        return Err(format!(
+            "'order' names {} coefficients but 'coefficients' has {} rows",
+            names.len(),
+            bands * bands
+        ));
+    }
+    for (i, n) in names.iter().enumerate() {
+        let want = sh9::sh::name(i);
+        if n.as_str() != Some(want.as_str()) {
+            return Err(format!(
+                "'order' has {n} at row {i} where sh9's order (index l(l+1)+m) has {want}"
+            ));
+        }
+    }
+    Ok(())
 }

@@ -97,8 +97,9 @@ fn values(out: &str) -> Vec<f64> {
 }
 
 /// `sh9 eval --bands`: A_3 = 0, so four bands give the irradiance of three
-/// (to rounding, 1e-12 relative) while the radiance changes; a coefficients
-/// JSON (nine values) is refused for N != 3.
+/// (to rounding, 1e-12 relative: the nine-term sum against the recurrence)
+/// while the reconstruction changes; a nine-coefficient JSON cannot give
+/// five bands (usage error naming what it holds).
 #[test]
 fn eval_with_bands() {
     let p = probe();
@@ -136,6 +137,6 @@ fn eval_with_bands() {
         "5",
     ]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("coefficients JSON"), "{err}");
+    assert!(err.contains("holds 3 bands"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -79,6 +79,8 @@ pub enum Error {
     /// Even band 0 alone gives `E(n) < 0`: the mean radiance is negative,
     /// so no window makes the irradiance non-negative.
     NegativeMean,
+    /// An automatic window was asked to choose among no window families.
+    NoWindowFamily,
     /// A quaternion of zero or non-finite length.
     DegenerateQuaternion([f64; 4]),
     /// A rotation matrix with a NaN or infinite entry.
@@ -169,6 +171,7 @@ impl fmt::Display for Error {
             Error::NegativeMean => {
                 f.write_str("E(n) < 0 even with band 0 alone: the mean radiance is negative")
             }
+            Error::NoWindowFamily => f.write_str("no window family to choose from"),
             Error::DegenerateQuaternion(q) => {
                 write!(f, "quaternion {q:?} has no direction (zero or not finite)")
             }

@@ -9,6 +9,9 @@
 //!   layouts evaluate the 4x4 form per texel. Rows run in parallel with
 //!   rayon (feature `parallel`).
 //!
+//! Every [`Quantity`]: `E`, `E / pi`, or the reconstruction `sum L_lm Y_lm`
+//! (also a 4x4 form for l <= 2). Any number of bands: [`crate::sh::map`].
+//!
 //! Latlong fast path. With `n = (st sp, ct, st cp)` (see
 //! [`crate::layout::latlong`]; st, ct constant along a row, sp, cp per column)
 //! and the symmetric M of one channel,
@@ -45,17 +48,27 @@ pub enum Quantity {
     /// many engines store; multiply by albedo to shade). Equals L under a
     /// constant environment of radiance L.
     Radiance,
+    /// The environment's own radiance as the coefficients reconstruct it,
+    /// `L(d) = sum_lm L_lm Y_lm(d)` (band-limited; no clamped cosine). Not
+    /// a multiple of E. Named apart from [`Quantity::Radiance`], which has
+    /// meant `E / pi` since the first release.
+    Reconstruction,
 }
 
 impl Quantity {
     /// Every quantity, in the order the front ends list them.
-    pub const ALL: [Quantity; 2] = [Quantity::Irradiance, Quantity::Radiance];
+    pub const ALL: [Quantity; 3] = [
+        Quantity::Irradiance,
+        Quantity::Radiance,
+        Quantity::Reconstruction,
+    ];
 
-    /// The quantity's name in outputs and options ("irradiance", "radiance").
+    /// The quantity's name in outputs and options ("irradiance", "radiance", "reconstruction").
     pub fn name(self) -> &'static str {
         match self {
             Quantity::Irradiance => "irradiance",
             Quantity::Radiance => "radiance",
+            Quantity::Reconstruction => "reconstruction",
         }
     }
 
@@ -65,15 +78,27 @@ impl Quantity {
         match s.to_ascii_lowercase().as_str() {
             "irradiance" | "e" => Some(Quantity::Irradiance),
             "radiance" | "e/pi" | "lambertian" => Some(Quantity::Radiance),
+            "reconstruction" | "reconstructed" => Some(Quantity::Reconstruction),
             _ => None,
         }
     }
 
-    /// Factor applied to E: 1 or 1/pi.
-    pub fn scale(self) -> f64 {
+    /// Factor applied to E: 1 or 1/pi; `None` for the reconstruction, which
+    /// is not a multiple of E.
+    pub fn scale(self) -> Option<f64> {
         match self {
-            Quantity::Irradiance => 1.0,
-            Quantity::Radiance => 1.0 / PI,
+            Quantity::Irradiance => Some(1.0),
+            Quantity::Radiance => Some(1.0 / PI),
+            Quantity::Reconstruction => None,
+        }
+    }
+
+    /// The factor band l's raw `L_lm` is multiplied by to give this
+    /// quantity's coefficients: `A_l` (Funk-Hecke, any l), `A_l / pi`, or 1.
+    pub fn band_factor(self, l: usize) -> f64 {
+        match self.scale() {
+            Some(s) => s * crate::sh::irradiance::a_l(l),
+            None => 1.0,
         }
     }
 
@@ -82,6 +107,7 @@ impl Quantity {
         match self {
             Quantity::Irradiance => "irradiance E(n) = integral of L(l) max(n.l, 0) dl (input radiance units x sr)",
             Quantity::Radiance => "E(n) / pi = outgoing radiance of a white Lambertian surface with normal n (input radiance units)",
+            Quantity::Reconstruction => "L(d) = sum_lm L_lm Y_lm(d) = the environment's radiance as the coefficients reconstruct it, band-limited (input radiance units)",
         }
     }
 }
@@ -135,7 +161,7 @@ pub fn irradiance_image_into(
 /// Writes every texel of `out`, which holds `3 * width * height` floats.
 fn fill_image(c: &ShCoeffs, layout: &EnvLayout, quantity: Quantity, out: &mut [f32]) {
     let w = layout.width();
-    let ms = matrices(c).map(|m| scale_matrix(&m, quantity.scale()));
+    let ms = quantity_matrices(c, quantity);
     match layout {
         EnvLayout::LatLong(ll) => latlong(&ms, ll, out),
         other => {
@@ -153,6 +179,26 @@ fn fill_image(c: &ShCoeffs, layout: &EnvLayout, quantity: Quantity, out: &mut [f
 
 fn scale_matrix(m: &Mat4, s: f64) -> Mat4 {
     m.map(|r| r.map(|v| v * s))
+}
+
+/// The 4x4 forms of `quantity`: E's matrices (RH2001 eq. 12) scaled, or,
+/// for the reconstruction `sum L_lm Y_lm`, E's matrices of the coefficients
+/// divided by `A_l` (eq. 12 folds `A_l` into M, so `L_lm / A_l` gives the
+/// plain sum; `A_l > 0` for l <= 2).
+fn quantity_matrices(c: &ShCoeffs, quantity: Quantity) -> [Mat4; 3] {
+    match quantity.scale() {
+        Some(s) => matrices(c).map(|m| scale_matrix(&m, s)),
+        None => {
+            let mut plain = *c;
+            for (i, row) in plain.c.iter_mut().enumerate() {
+                let a = crate::irradiance::A[crate::basis::BAND[i]];
+                for v in row.iter_mut() {
+                    *v /= a;
+                }
+            }
+            matrices(&plain)
+        }
+    }
 }
 
 /// Per-column tables of the latlong path: `sp, cp, cp^2, sp cp`.
@@ -214,7 +260,11 @@ fn latlong_row(a: &[[f32; 5]; 3], c: &Columns, row: &mut [f32]) {
 
 /// Runs `f(y, row)` over the rows of `buf` (`row_len` elements each), in
 /// parallel with feature `parallel`.
-fn for_rows<E: Send>(buf: &mut [E], row_len: usize, f: impl Fn(usize, &mut [E]) + Sync + Send) {
+pub(crate) fn for_rows<E: Send>(
+    buf: &mut [E],
+    row_len: usize,
+    f: impl Fn(usize, &mut [E]) + Sync + Send,
+) {
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;

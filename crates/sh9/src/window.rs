@@ -87,6 +87,9 @@ pub fn apply(c: &ShCoeffs, window: Window, cutoff: f64) -> ShCoeffs {
     out
 }
 
+/// Fibonacci-sphere normals at which [`change`] compares E before and after.
+pub const CHANGE_SAMPLES: usize = 20_000;
+
 /// How much a window changed the irradiance.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Change {
@@ -112,13 +115,8 @@ pub fn change(before: &ShCoeffs, after: &ShCoeffs) -> Change {
     } else {
         0.0
     };
-    let n = 20_000;
     let (mut dmax, mut emax) = (0.0f64, 0.0f64);
-    for k in 0..n {
-        let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-        let r = (1.0 - z * z).sqrt();
-        let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
-        let d = [r * phi.cos(), r * phi.sin(), z];
+    for d in fibonacci(CHANGE_SAMPLES) {
         let a = irradiance(before, d);
         let b = irradiance(after, d);
         for ch in 0..3 {
@@ -131,6 +129,17 @@ pub fn change(before: &ShCoeffs, after: &ShCoeffs) -> Change {
         max_abs_diff: dmax,
         max_rel_diff: if emax > 0.0 { dmax / emax } else { 0.0 },
     }
+}
+
+/// `n` nearly uniform unit vectors (the Fibonacci sphere): point k at
+/// `z = 1 - 2 (k + 1/2) / n`, azimuth `k pi (3 - sqrt 5)` (the golden angle).
+pub(crate) fn fibonacci(n: usize) -> impl Iterator<Item = [f64; 3]> {
+    (0..n).map(move |k| {
+        let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
+        let r = (1.0 - z * z).sqrt();
+        let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
+        [r * phi.cos(), r * phi.sin(), z]
+    })
 }
 
 /// Result of [`auto`].
@@ -152,23 +161,14 @@ fn worst_min(c: &ShCoeffs) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// The mildest window of the family (largest cutoff) with E(n) >= 0 in
-/// every channel. Scans the cutoff down geometrically from 64 bands (weights
-/// within 0.2% of 1 for l <= 2) to 1 (band 0 only), then bisects between the
-/// last failing and the first passing cutoff to 1e-6 relative. Fails when
-/// even band 0 alone is negative (a negative mean radiance).
-///
-/// # Errors
-/// [`Error::NegativeMean`] when band 0 alone is negative somewhere.
-pub fn auto(c: &ShCoeffs, window: Window) -> Result<AutoWindow, Error> {
-    if worst_min(c) >= 0.0 {
-        return Ok(AutoWindow {
-            cutoff: None,
-            coeffs: *c,
-            change: change(c, c),
-        });
-    }
-    let ok = |w: f64| worst_min(&apply(c, window, w)) >= 0.0;
+/// The largest cutoff `w` with `ok(w)`, for a test that passes for small
+/// cutoffs (strong windows) and fails for large ones: scans down
+/// geometrically from 64 bands (weights within 0.2% of 1 for l <= 2; the
+/// caller checks the unwindowed case first) to 1 (band 0 only), then
+/// bisects between the last failing and the first passing cutoff to 1e-6
+/// relative. `None` when even a cutoff of 1 fails. Shared by the nine
+/// coefficients ([`auto`]) and any number of bands (`crate::sh::window`).
+pub(crate) fn largest_passing_cutoff(ok: impl Fn(f64) -> bool) -> Option<f64> {
     let mut hi = 64.0; // fails (checked in the loop)
     let mut lo = None;
     let mut w = hi;
@@ -183,7 +183,7 @@ pub fn auto(c: &ShCoeffs, window: Window) -> Result<AutoWindow, Error> {
     let mut lo = match lo {
         Some(l) => l,
         None if ok(1.0) => 1.0,
-        None => return Err(Error::NegativeMean),
+        None => return None,
     };
     while (hi - lo) > 1e-6 * lo {
         let mid = 0.5 * (lo + hi);
@@ -193,12 +193,67 @@ pub fn auto(c: &ShCoeffs, window: Window) -> Result<AutoWindow, Error> {
             hi = mid;
         }
     }
+    Some(lo)
+}
+
+/// The mildest window of the family (largest cutoff) with E(n) >= 0 in
+/// every channel, by [`largest_passing_cutoff`] on the exact minimum of
+/// E ([`crate::ringing`]). Fails when even band 0 alone is negative (a
+/// negative mean radiance).
+///
+/// # Errors
+/// [`Error::NegativeMean`] when band 0 alone is negative somewhere.
+pub fn auto(c: &ShCoeffs, window: Window) -> Result<AutoWindow, Error> {
+    if worst_min(c) >= 0.0 {
+        return Ok(AutoWindow {
+            cutoff: None,
+            coeffs: *c,
+            change: change(c, c),
+        });
+    }
+    let lo = largest_passing_cutoff(|w| worst_min(&apply(c, window, w)) >= 0.0)
+        .ok_or(Error::NegativeMean)?;
     let out = apply(c, window, lo);
     Ok(AutoWindow {
         cutoff: Some(lo),
         coeffs: out,
         change: change(c, &out),
     })
+}
+
+/// `--window auto` across families: of each family's mildest window
+/// ([`auto`]), the one that changes the irradiance least (smallest max
+/// |E' - E| over the sphere, [`Change::max_abs_diff`]); the first of
+/// `families` wins a tie. Shared by the nine coefficients ([`auto_best`])
+/// and any number of bands.
+pub(crate) fn choose_family<T>(
+    families: &[Window],
+    mut run: impl FnMut(Window) -> Result<T, Error>,
+    max_abs_diff: impl Fn(&T) -> f64,
+) -> Result<(Window, T), Error> {
+    let mut best: Option<(Window, T)> = None;
+    for &f in families {
+        let r = run(f)?;
+        let better = match &best {
+            None => true,
+            Some((_, b)) => max_abs_diff(&r) < max_abs_diff(b),
+        };
+        if better {
+            best = Some((f, r));
+        }
+    }
+    best.ok_or(Error::NoWindowFamily)
+}
+
+/// The mildest window over `families` (e.g. [`Window::ALL`]): each family
+/// at its largest cutoff with E(n) >= 0 ([`auto`]), then the family whose
+/// window changes E least (smallest max |E' - E|); the first wins a tie.
+///
+/// # Errors
+/// [`Error::NegativeMean`] as [`auto`]; [`Error::NoWindowFamily`] for an
+/// empty `families`.
+pub fn auto_best(c: &ShCoeffs, families: &[Window]) -> Result<(Window, AutoWindow), Error> {
+    choose_family(families, |f| auto(c, f), |a| a.change.max_abs_diff)
 }
 
 #[cfg(test)]
@@ -270,5 +325,36 @@ mod tests {
         let mut c = ShCoeffs::zero();
         c.c[0] = [-1.0; 3];
         assert!(auto(&c, Window::Lanczos).is_err());
+    }
+
+    #[test]
+    fn auto_best_takes_the_family_that_changes_e_least() {
+        // A point light needs a window in every family; the choice must be
+        // the family whose own auto window has the smallest max |dE|, and
+        // its result that family's auto result exactly.
+        let c = point_light([0.0, 0.6, 0.8]);
+        let (f, a) = auto_best(&c, &Window::ALL).unwrap();
+        let each: Vec<_> = Window::ALL.iter().map(|&w| auto(&c, w).unwrap()).collect();
+        let smallest = each
+            .iter()
+            .map(|x| x.change.max_abs_diff)
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(a.change.max_abs_diff, smallest);
+        let k = Window::ALL.iter().position(|&w| w == f).unwrap();
+        assert_eq!(a, each[k]);
+        // One family: that family.
+        let (f1, a1) = auto_best(&c, &[Window::Sinc4]).unwrap();
+        assert_eq!((f1, a1), (Window::Sinc4, auto(&c, Window::Sinc4).unwrap()));
+        // No ringing: no window, whichever family.
+        let mut calm = ShCoeffs::zero();
+        calm.c[0] = [1.0; 3];
+        assert_eq!(auto_best(&calm, &Window::ALL).unwrap().1.cutoff, None);
+        assert!(matches!(auto_best(&c, &[]), Err(Error::NoWindowFamily)));
+        let mut neg = ShCoeffs::zero();
+        neg.c[0] = [-1.0; 3];
+        assert!(matches!(
+            auto_best(&neg, &Window::ALL),
+            Err(Error::NegativeMean)
+        ));
     }
 }

@@ -5,7 +5,7 @@
 mod common;
 use common::*;
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
-use sh9::projection::{project_detailed, project_samples, Sample};
+use sh9::projection::project_detailed;
 use sh9::sh::{self, basis::Basis, rotate, ShN};
 use sh9::ImageView;
 use std::f64::consts::PI;
@@ -101,7 +101,9 @@ fn first_nine_are_bit_identical() {
 
 /// The general machinery (recurrence basis, latlong integrals by recurrence
 /// and a frame rotation) equals the closed forms for l <= 2: 1e-12 of the
-/// largest coefficient (rounding of sums over ~1,000 texels).
+/// largest coefficient (the same sums over ~1,000 texels in another order
+/// and form, each rounding ~1e-16 relative; measured 2.0e-15 at most, on
+/// the latlong, where the texel integrals differ most in form).
 #[test]
 fn general_path_equals_closed_forms_for_l_up_to_2() {
     for kind in LayoutKind::ALL {
@@ -181,7 +183,9 @@ fn sample_coeffs(bands: usize) -> ShN {
 }
 
 /// Ivanic-Ruedenberg for l <= 2 equals the closed form of crate::rotation,
-/// for a rotation and a reflection (1e-14: a few roundings of O(1) values).
+/// for a rotation and a reflection (1e-14 of the largest: both are a few
+/// products of O(1) matrix entries and coefficients, each rounding ~1e-16;
+/// measured 1.9e-16).
 #[test]
 fn rotation_equals_closed_form_for_l_up_to_2() {
     let c = sample_coeffs(3);
@@ -197,9 +201,13 @@ fn rotation_equals_closed_form_for_l_up_to_2() {
 /// Rotating the lighting and projecting it again, for a band-limited
 /// lighting of degree 8 given as samples of an exact quadrature (the
 /// "map" is the rule's nodes with their weights): `rotate(c, R)` must equal
-/// the projection of `L(R^T d)`. The rule (degree 17 in z, 40 in phi) is
-/// exact for the degree-16 products, so the two agree to rounding; bound
-/// 1e-6 as the issue asks, measured ~1e-14.
+/// the projection of `L(R^T d)`. The rule (17 Gauss nodes in z, exact to
+/// degree 33; 40 uniform phi nodes, exact to trigonometric degree 39) is
+/// exact for the degree-16 products, so the two differ by rounding only:
+/// sums over 680 nodes of 81 O(1) terms, ~1e-16 each. Measured relative L2
+/// 5.4e-15 (rotation) and 7.9e-15 (reflection); the bound 1e-12 leaves a
+/// factor ~100 for other libm's trigonometry, and is far inside the
+/// issue's 1e-6.
 #[test]
 fn rotation_matches_rotating_the_map_and_projecting() {
     let bands = 9;
@@ -225,14 +233,17 @@ fn rotation_matches_rotating_the_map_and_projecting() {
         let want = ShN::from_rows(sums).unwrap();
         let got = rotate::rotate(&c, &r);
         let e = got.rel_l2(&want);
-        assert!(e < 1e-6, "relative L2 {e}");
+        assert!(e < 1e-12, "relative L2 {e}");
     }
 }
 
 /// On a real latlong probe: a yaw by whole columns is an exact permutation
 /// of the texels, so projecting the shifted image equals rotating the
-/// coefficients of the original (8 bands; 1e-9 relative L2: rounding of
-/// sums over 130,000 texels plus the f32 image).
+/// coefficients of the original (8 bands). The shifted image holds the
+/// same f32 values, so only the order of the sums over 131,072 texels and
+/// the rotation's rounding differ: measured 1.4e-15 relative L2; the bound
+/// 1e-9 is loose on purpose, since the exact column shift makes any real
+/// error (a wrong sign or axis) O(1).
 #[test]
 fn real_probe_yaw_by_columns_equals_rotation() {
     let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -264,8 +275,10 @@ fn real_probe_yaw_by_columns_equals_rotation() {
 }
 
 /// Irradiance with N bands: lighting of degree <= 2 gives the nine-term
-/// irradiance (1e-14), and a point-like lobe converges to the exact
-/// clamped-cosine integral as bands are added.
+/// irradiance, and its radiance reconstruction the nine-term sum, to 1e-14
+/// absolute (the same degree-2 polynomial, by recurrence and in closed
+/// form, of values up to 2.5: a few roundings of ~2e-16 each; measured
+/// 4.4e-16).
 #[test]
 fn irradiance_of_any_order() {
     let c = sample_coeffs(3);
@@ -276,7 +289,7 @@ fn irradiance_of_any_order() {
             assert!((a[ch] - b[ch]).abs() < 1e-14, "{a:?} {b:?}");
         }
     }
-    // Radiance of a degree-2 function reconstructs it (1e-14).
+    // Radiance of a degree-2 function reconstructs it (1e-14, as above).
     for d in fibonacci(20) {
         let a = sh::irradiance::radiance(&c, d);
         let b = c.nine().radiance(d);
@@ -336,5 +349,4 @@ fn projection_refuses_bad_bands_and_sizes() {
         sh::project(&img, &l2, 4),
         Err(sh::BandsError::SizeMismatch { .. })
     ));
-    let _ = project_samples(std::iter::empty::<Sample>());
 }

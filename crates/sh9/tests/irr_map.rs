@@ -60,12 +60,18 @@ fn every_layout_matches_the_nine_term_sum() {
                     {
                         Some(d) => {
                             let e = sh9::irradiance(&c, d);
+                            // The reconstruction against the nine-term sum
+                            // of the basis (no A_l), E/pi and E against eq. 8.
+                            let r = c.radiance(d);
                             for ch in 0..3 {
                                 // f64 forms: same polynomial, rounding only.
                                 assert!((vals[i][ch] - e[ch]).abs() < 1e-12 * scale);
                                 // f32 image: terms at most a few times the
                                 // coefficient scale, f32 rounding 6e-8 each.
-                                let want = e[ch] * q.scale();
+                                let want = match q.scale() {
+                                    Some(s) => e[ch] * s,
+                                    None => r[ch],
+                                };
                                 assert!(
                                     (img[3 * i + ch] as f64 - want).abs() < 2e-6 * scale,
                                     "{:?} {q:?} ({x},{y}) ch{ch}: {} vs {want}",

@@ -2,8 +2,9 @@
 //! N bands (degrees l = 0 .. N-1, N^2 coefficients per channel) through the
 //! core's `sh9::sh`. N = 3 (the default) is the nine-coefficient path,
 //! untouched; other N replace the coefficient rows and their names, keep
-//! the l <= 2 reports (irradiance matrices, minimum of E) of the first nine,
-//! and add a `bands` field (written for N = 3 too).
+//! the irradiance matrices of the first nine (l <= 2), report the minimum
+//! of E of all N bands (exact up to four, sampled from five on), and add a
+//! `bands` field (written for N = 3 too).
 
 use crate::error::{CliError, Result};
 use serde_json::{json, Map, Value};
@@ -31,33 +32,41 @@ pub fn check_format(bands: usize, format: Option<&str>) -> Result<()> {
     }
 }
 
-/// The N-band coefficients of a map in `frame`, with l <= 2 replaced by
-/// `nine` (the nine-coefficient result after its rotation and window) and
-/// the higher bands turned and windowed the same way.
-pub fn project(
-    input: &crate::input::EnvInput,
-    frame: Frame,
+/// `sh9 coeffs --bands N` (N != 3) of a loaded map: N bands projected
+/// (`sh9::sh::project`, whose first nine are the nine-coefficient values
+/// bit for bit), rotated and windowed as N bands (`export::shape_bands`:
+/// the automatic window decides on the E of all N bands), in `r.frame`;
+/// the nine (`r.coeffs`, for the irradiance matrices) are its first nine
+/// and the minimum of E is that of all N bands.
+pub fn with_bands(
+    mut r: crate::cmd::coeffs::CoeffsResult,
+    shape: &crate::cmd::export::ShapeArgs,
     bands: usize,
-    nine: &sh9::ShCoeffs,
-    shaping: &crate::cmd::export::Shaping,
-    rotation: Option<sh9::frame::Mat3>,
-) -> Result<ShN> {
-    let probe = sh::project(&input.view(), &input.layout, bands)
-        .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
-    let mut c = match rotation {
-        Some(r) => sh::rotate::rotate(&probe, &r),
-        None => probe,
-    };
-    if let Some(w) = &shaping.window {
-        if let Some(cut) = w.cutoff {
-            c = sh::window::apply(&c, w.family, cut);
+) -> Result<crate::cmd::coeffs::CoeffsResult> {
+    let probe = crate::output::project_bands(&r.input, r.exposure, bands)?;
+    let (shaped, mut shaping) =
+        crate::cmd::export::shape_bands(&probe, shape).map_err(|e| match e {
+            CliError::Runtime(m) => CliError::Runtime(format!("{}: {m}", r.input.name)),
+            u => u,
+        })?;
+    let mut c = sh::rotate::convert_frame(&shaped, Frame::Probe, r.frame);
+    if shape.window.is_none() {
+        // Without a window the first nine are the nine-coefficient output
+        // bit for bit: the same arithmetic, frame round trip included
+        // (`export::shape_result`), which differs from `c` by rounding.
+        let probe9 = sh9::frame::convert(&r.coeffs, r.frame, Frame::Probe);
+        let (shaped9, _) = crate::cmd::export::shape(&probe9, shape)?;
+        let nine = sh9::frame::convert(&shaped9, Frame::Probe, r.frame);
+        for (o, v) in c.c.iter_mut().zip(nine.c.iter()) {
+            *o = *v;
         }
     }
-    let mut c = sh::rotate::convert_frame(&c, Frame::Probe, frame);
-    for (o, v) in c.c.iter_mut().zip(nine.c.iter()) {
-        *o = *v;
-    }
-    Ok(c)
+    shaping.min = Some(sh::window::min_irradiance(&c));
+    r.coeffs = c.nine();
+    r.shaping = shaping;
+    r.bands = bands;
+    r.high = Some(c);
+    Ok(r)
 }
 
 /// The basis convention for N bands, in words.
@@ -101,33 +110,4 @@ pub fn table_rows(nine: &sh9::ShCoeffs, c: Option<&ShN>) -> Vec<(String, [f64; 3
             .map(|(n, r)| (n.to_string(), *r))
             .collect(),
     }
-}
-
-/// N-band coefficients of a map for `sh9 eval --bands N`, in `frame`
-/// (probe-frame directions are turned into `frame` by the caller's flag).
-/// A coefficients JSON holds nine values and is refused.
-pub fn map_coeffs(
-    path: Option<&std::path::Path>,
-    env: &crate::input::EnvArgs,
-    bands: usize,
-    frame: Frame,
-) -> Result<(ShN, Vec<String>)> {
-    if let Some(p) = path.filter(|p| !p.is_dir()) {
-        if sh9_io::Format::from_extension(p).is_none()
-            && p.extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("json"))
-        {
-            return Err(CliError::usage(format!(
-                "--bands {bands} evaluates an environment map; {} is a coefficients JSON of nine values",
-                p.display()
-            )));
-        }
-    }
-    let input = crate::input::load_env(path, env)?;
-    let c = sh::project(&input.view(), &input.layout, bands)
-        .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
-    Ok((
-        sh::rotate::convert_frame(&c, Frame::Probe, frame),
-        input.warnings,
-    ))
 }

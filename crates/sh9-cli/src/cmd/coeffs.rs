@@ -54,8 +54,9 @@ pub struct CoeffsArgs {
 
     /// Number of SH bands N (degrees l = 0 .. N-1, N^2 coefficients per
     /// channel), 1 to 32. 3 = the paper's nine. The first nine of any N are
-    /// the nine-coefficient values; the irradiance matrices and minimum of E
-    /// are those of l <= 2; engine formats take only N <= 3.
+    /// the nine-coefficient values; the irradiance matrices are those of
+    /// l <= 2; the minimum of E and --window auto use all N bands (exact
+    /// up to N = 4, sampled from N = 5 on); engine formats take N <= 3.
     #[arg(long, default_value_t = 3, value_name = "N", value_parser = crate::cmd::bands::parse_bands)]
     pub bands: usize,
 
@@ -171,7 +172,7 @@ pub fn document(r: &CoeffsResult) -> Map<String, Value> {
     if let Some(g) = &r.gpu {
         m.insert("gpu".into(), g.clone());
     }
-    crate::cmd::export::extend_document(&mut m, &r.shaping);
+    crate::cmd::export::extend_document(&mut m, &r.shaping, r.bands);
     crate::cmd::bands::extend_document(&mut m, r.bands, r.high.as_ref());
     m
 }
@@ -190,25 +191,8 @@ pub fn table(r: &CoeffsResult) -> String {
         r.input.image.height,
         r.frame.name()
     );
-    s.push_str(&output::coeffs_table(&r.coeffs));
-    let _ = writeln!(s, "{:>6} {:>12} {:>12} {:>12}", "", "R", "G", "B");
-    for (name, c) in crate::cmd::bands::table_rows(&r.coeffs, r.high.as_ref()) {
-        let _ = writeln!(s, "{name:>6} {:>12.6} {:>12.6} {:>12.6}", c[0], c[1], c[2]);
-    }
-    let _ = writeln!(
-        s,
-        "Irradiance matrices (E(n) = n^T M n, n = (x, y, z, 1), RH2001 eq. 12):"
-    );
-    for (ch, m) in ["R", "G", "B"].iter().zip(sh9::matrices(&r.coeffs).iter()) {
-        for (k, row) in m.iter().enumerate() {
-            let lead = if k == 0 { *ch } else { " " };
-            let _ = writeln!(
-                s,
-                "  {lead} [{:>11.6} {:>11.6} {:>11.6} {:>11.6}]",
-                row[0], row[1], row[2], row[3]
-            );
-        }
-    }
+    let rows = crate::cmd::bands::table_rows(&r.coeffs, r.high.as_ref());
+    s.push_str(&output::rows_table(&rows, &r.coeffs));
     let _ = write!(
         s,
         "solid angle sum {:.9} (4 pi = {:.9})",
@@ -223,18 +207,6 @@ pub fn table(r: &CoeffsResult) -> String {
         let _ = write!(s, "\n{}", extra.trim_end());
     }
     s
-}
-
-/// Adds the N-band coefficients for `--bands N` (N != 3).
-fn with_bands(mut r: CoeffsResult, args: &CoeffsArgs) -> Result<CoeffsResult> {
-    r.bands = args.bands;
-    if args.bands != 3 {
-        let rot = crate::cmd::export::rotation(&args.shape)?.map(|(m, _)| m);
-        let high =
-            crate::cmd::bands::project(&r.input, r.frame, args.bands, &r.coeffs, &r.shaping, rot)?;
-        r.high = Some(high);
-    }
-    Ok(r)
 }
 
 /// One entry of a batch, in output order.
@@ -303,9 +275,10 @@ fn process(
     args: &CoeffsArgs,
     gpu: Option<&crate::cmd::coeffs_gpu::GpuContext>,
 ) -> Result<Done> {
-    let r = load_and_compute(p, args, gpu)
-        .and_then(|r| crate::cmd::export::shape_result(r, &args.shape))
-        .and_then(|r| with_bands(r, args))?;
+    let r = load_and_compute(p, args, gpu).and_then(|r| match args.bands {
+        3 => crate::cmd::export::shape_result(r, &args.shape),
+        n => crate::cmd::bands::with_bands(r, &args.shape, n),
+    })?;
     let mut warnings = r.input.warnings.clone();
     warnings.extend(crate::cmd::export::ringing_warning(
         &r.input.name,
@@ -405,6 +378,12 @@ fn job_name(j: &Job) -> String {
 pub fn run(args: CoeffsArgs) -> Result<()> {
     let args = crate::cmd::export::resolve_format(args)?;
     crate::cmd::bands::check_format(args.bands, crate::cmd::export::export_name(&args.shape))?;
+    if args.gpu && args.bands != 3 {
+        return Err(CliError::usage(format!(
+            "--gpu projects the nine coefficients (bands l <= 2); --bands {} runs on the CPU (drop --gpu)",
+            args.bands
+        )));
+    }
     if args.env.faces.is_some() && !args.files.is_empty() {
         return Err(CliError::usage("give either FILE... or --faces, not both"));
     }

@@ -12,6 +12,7 @@ use serde_json::{json, Map, Value};
 use sh9::irrmap::{self, Quantity};
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
 use sh9::metrics::{self, ErrorReport, ErrorStats, CHANNELS};
+use sh9::sh::ShN;
 use sh9::{Frame, ShCoeffs};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -23,7 +24,8 @@ const EXAMPLES: &str = "Examples:
   sh9 compare stpeters_cross.hdr --size 64 # 128x64 output map
   sh9 compare sky.hdr --json               # schema sh9.compare/1
   sh9 compare rnl_cross.hdr --figure rnl.png   # exact | SH | error, colour bar
-  sh9 compare ../shared/probes/cube/pisa   # six faces px nx py ny pz nz";
+  sh9 compare ../shared/probes/cube/pisa   # six faces px nx py ny pz nz
+  sh9 compare grace_probe.hdr --bands 9    # 81 coefficients: E with A_l, l <= 8";
 
 /// Default output size: a 64x32 latlong map (T = 2048).
 pub const DEFAULT_SIZE: usize = 32;
@@ -65,12 +67,21 @@ pub struct Args {
     /// Show a progress bar on stderr (default: when stderr is a terminal).
     #[arg(long)]
     pub progress: bool,
+
+    /// Number of SH bands N (1 to 32; default 3, the paper's nine
+    /// coefficients) of the SH map: E with the exact A_l of every l.
+    #[arg(long, default_value_t = 3, value_name = "N", value_parser = crate::cmd::bands::parse_bands)]
+    pub bands: usize,
 }
 
 /// Everything measured for one input.
 pub struct Comparison {
     pub input: EnvInput,
+    /// The first nine (bands l <= 2; zero-padded below three bands).
     pub coeffs: ShCoeffs,
+    /// `--bands`, and the N-band coefficients when N != 3.
+    pub bands: usize,
+    pub high: Option<ShN>,
     pub out: EnvLayout,
     pub sh: Vec<[f64; 3]>,
     pub exact: BruteForce,
@@ -91,9 +102,10 @@ impl Comparison {
     pub fn output_texels(&self) -> usize {
         self.report.texels
     }
-    /// RH2001's predicted speed-up of the SH method: O(T S) / O(9 S) = T / 9.
+    /// RH2001's predicted speed-up of the SH method: O(T S) / O(9 S) = T / 9;
+    /// with N bands O(T S) / O(N^2 S) = T / N^2.
     pub fn predicted_ratio(&self) -> f64 {
-        self.output_texels() as f64 / 9.0
+        self.output_texels() as f64 / (self.bands * self.bands) as f64
     }
 }
 
@@ -104,18 +116,33 @@ pub fn compare(
     exposure: f64,
     show: bool,
     force: bool,
+    bands: usize,
 ) -> Result<Comparison> {
     irr::check_budget(&out, irr::input_texels(&input), force)?;
     let t0 = Instant::now();
-    let coeffs = crate::output::project(&input, exposure)?;
+    let high = match bands {
+        3 => None,
+        n => Some(crate::output::project_bands(&input, exposure, n)?),
+    };
+    let coeffs = match &high {
+        Some(h) => h.nine(),
+        None => crate::output::project(&input, exposure)?,
+    };
     let projection_s = t0.elapsed().as_secs_f64();
     // The timed SH map is the f32 image `sh9 irradiance` writes; the f64
-    // values compared below are the same polynomial (tests/irr_map.rs).
+    // values compared below are the same function (tests/irr_map.rs,
+    // sh9/tests/bands_maps.rs).
     let t1 = Instant::now();
-    let image = irrmap::irradiance_image(&coeffs, &out, Quantity::Irradiance);
+    let image = match &high {
+        Some(h) => sh9::sh::map::image(h, &out, Quantity::Irradiance),
+        None => irrmap::irradiance_image(&coeffs, &out, Quantity::Irradiance),
+    };
     let sh_map_s = t1.elapsed().as_secs_f64();
     std::hint::black_box(&image);
-    let sh = irrmap::irradiance_values(&coeffs, &out);
+    let sh = match &high {
+        Some(h) => sh9::sh::map::values(h, &out, Quantity::Irradiance),
+        None => irrmap::irradiance_values(&coeffs, &out),
+    };
     let exact = irr::brute_force(&input, &out, show)?;
     let phi = metrics::total_intensity(&coeffs);
     if phi[3].is_nan() || phi[3] <= 0.0 {
@@ -129,6 +156,8 @@ pub fn compare(
     Ok(Comparison {
         input,
         coeffs,
+        bands,
+        high,
         out,
         sh,
         exact,
@@ -245,6 +274,19 @@ pub fn document(c: &Comparison) -> Map<String, Value> {
     );
     m.insert("coefficients".into(), crate::output::coeffs_json(&c.coeffs));
     m.insert("warnings".into(), json!(c.input.warnings));
+    // N != 3: the bands, and all N^2 coefficients in their order (three
+    // bands keep the document they always had).
+    if let Some(h) = &c.high {
+        m.insert("bands".into(), json!(c.bands));
+        m.insert(
+            "order".into(),
+            json!((0..h.c.len()).map(sh9::sh::name).collect::<Vec<_>>()),
+        );
+        m.insert(
+            "coefficients".into(),
+            Value::Array(h.c.iter().map(|r| json!(r)).collect()),
+        );
+    }
     m
 }
 
@@ -291,7 +333,8 @@ pub fn table(c: &Comparison) -> String {
     );
     let _ = writeln!(
         s,
-        "Irradiance from the 9 coefficients vs the exact sum over every texel; errors in % of the total\nintensity Phi = integral of L over the sphere (per channel); means over the sphere of normals."
+        "Irradiance from the {} vs the exact sum over every texel; errors in % of the total\nintensity Phi = integral of L over the sphere (per channel); means over the sphere of normals.",
+        coeff_words(c.bands)
     );
     let _ = writeln!(
         s,
@@ -327,8 +370,9 @@ pub fn table(c: &Comparison) -> String {
     );
     let _ = write!(
         s,
-        "time ({} threads): 9 coefficients {} (projection {} + map {}); exact {} (setup {} + sum {}); measured ratio {:.1}x, RH2001's T/9 = {:.1}x",
+        "time ({} threads): {} {} (projection {} + map {}); exact {} (setup {} + sum {}); measured ratio {:.1}x, RH2001's T/{} = {:.1}x",
         rayon::current_num_threads(),
+        coeff_words(c.bands),
         secs(c.sh_s()),
         secs(c.projection_s),
         secs(c.sh_map_s),
@@ -336,9 +380,18 @@ pub fn table(c: &Comparison) -> String {
         secs(c.exact.setup_s),
         secs(c.exact.sum_s),
         c.exact_s() / c.sh_s(),
+        c.bands * c.bands,
         c.predicted_ratio()
     );
     s
+}
+
+/// "9 coefficients", or "N bands (N^2 coefficients)".
+fn coeff_words(bands: usize) -> String {
+    match bands {
+        3 => "9 coefficients".into(),
+        n => format!("{n} bands ({} coefficients)", n * n),
+    }
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -364,6 +417,7 @@ pub fn run(args: Args) -> Result<()> {
         args.env.exposure,
         irr::show_progress(args.progress),
         args.force,
+        args.bands,
     )?;
     if let Some(f) = &args.figure {
         let canvas = crate::figure::compare_figure(&c);

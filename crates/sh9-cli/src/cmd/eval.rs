@@ -1,5 +1,6 @@
-//! `sh9 eval`: E(n) (or the band-limited radiance) of a coefficients
-//! document or an environment map at given directions, for scripts and tests.
+//! `sh9 eval`: E(n) (or the radiance reconstruction) of a coefficients
+//! document (any number of bands) or an environment map at given
+//! directions, for scripts and tests.
 
 use crate::error::{CliError, Result};
 use crate::input::EnvArgs;
@@ -14,14 +15,18 @@ const EXAMPLES: &str = "Examples:
   sh9 eval grace_probe.hdr --dir 0,1,0    # a map: projected as sh9 coeffs does
   sh9 eval sky.json --dir 1,0,0 --dir 0,0,-1 --json
   sh9 eval sky.json --frame threejs --dir 0,1,0   # in three.js's frame
-  printf '0 1 0\\n1 0 0\\n' | sh9 eval sky.json   # directions from stdin";
+  printf '0 1 0\\n1 0 0\\n' | sh9 eval sky.json   # directions from stdin
+  sh9 eval sky.hdr --bands 9 --quantity reconstruction --dir 0,1,0";
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Quantity {
-    /// E(n), the irradiance at a surface with normal n (RH2001 eq. 8).
+    /// E(n) = sum A_l L_lm Y_lm(n), the irradiance at a surface with normal n.
     Irradiance,
-    /// L(d) = sum L_lm Y_lm(d), the order-2 band-limited radiance.
-    Radiance,
+    /// L(d) = sum L_lm Y_lm(d), the environment as the bands reconstruct it (alias radiance).
+    // `radiance` is this quantity's old name here, kept for scripts; in `sh9
+    // irradiance` the same word means E/pi (README, Conventions).
+    #[value(alias = "radiance")]
+    Reconstruction,
 }
 
 #[derive(Args, Debug)]
@@ -49,11 +54,11 @@ pub struct EvalArgs {
     #[arg(long, value_enum, default_value = "irradiance")]
     pub quantity: Quantity,
 
-    /// Number of SH bands N of a map's projection (1 to 32, default 3):
-    /// irradiance with the exact A_l of every l, radiance sum L_lm Y_lm.
-    /// N != 3 needs a map (a coefficients JSON holds nine values).
-    #[arg(long, default_value_t = 3, value_name = "N", value_parser = crate::cmd::bands::parse_bands)]
-    pub bands: usize,
+    /// Number of SH bands N (1 to 32): irradiance with the exact A_l of
+    /// every l, reconstruction sum L_lm Y_lm. A map: projected onto N bands
+    /// (default 3). A JSON: its own count (`bands`), or fewer (its first N).
+    #[arg(long, value_name = "N", value_parser = crate::cmd::bands::parse_bands)]
+    pub bands: Option<usize>,
 
     /// Print a JSON array of {"dir": [x,y,z], "value": [r,g,b]} instead of lines.
     #[arg(long)]
@@ -83,33 +88,10 @@ pub fn parse_dir(s: &str, what: &str) -> Result<[f64; 3]> {
 }
 
 pub fn run(a: EvalArgs) -> Result<()> {
-    let high = if a.bands != 3 {
-        let (c, warnings) =
-            crate::cmd::bands::map_coeffs(a.input.as_deref(), &a.env, a.bands, a.frame)?;
-        for w in &warnings {
-            eprintln!("warning: {w}");
-        }
-        Some(c)
-    } else {
-        None
-    };
-    let (c, warnings) = match &high {
-        Some(h) => (h.nine(), Vec::new()),
-        None => {
-            let input = crate::coeffs_input::load_coeffs(a.input.as_deref(), &a.env)?;
-            (input.coeffs, input.warnings)
-        }
-    };
-    for w in &warnings {
+    let input = crate::coeffs_input::load_coeffs(a.input.as_deref(), &a.env, a.bands)?;
+    for w in &input.warnings {
         eprintln!("warning: {w}");
     }
-    let c = if high.is_some() {
-        c
-    } else {
-        sh9::frame::convert(&c, Frame::Probe, a.frame)
-    };
-    let irr_high = high.as_ref().map(sh9::sh::irradiance::irradiance_coeffs);
-    let ev = std::cell::RefCell::new(sh9::sh::irradiance::Evaluator::new(a.bands));
     let mut dirs = Vec::new();
     for s in &a.dirs {
         dirs.push(parse_dir(s, "--dir")?);
@@ -123,11 +105,18 @@ pub fn run(a: EvalArgs) -> Result<()> {
             dirs.push(parse_dir(&line, &format!("stdin line {}", k + 1))?);
         }
     }
-    let eval = |d: [f64; 3]| match (a.quantity, &high, &irr_high) {
-        (Quantity::Irradiance, _, Some(e)) => ev.borrow_mut().eval(e, d),
-        (Quantity::Radiance, Some(h), _) => ev.borrow_mut().eval(h, d),
-        (Quantity::Irradiance, _, _) => sh9::irradiance(&c, d),
-        (Quantity::Radiance, _, _) => c.radiance(d),
+    // Three bands: the nine-term sums, as `sh9 eval` always evaluated them.
+    // Others: the basis by recurrence with the exact A_l of every l.
+    let nine = (input.coeffs.bands() == 3)
+        .then(|| sh9::frame::convert(&input.coeffs.nine(), Frame::Probe, a.frame));
+    let c = sh9::sh::rotate::convert_frame(&input.coeffs, Frame::Probe, a.frame);
+    let e = sh9::sh::irradiance::irradiance_coeffs(&c);
+    let ev = std::cell::RefCell::new(sh9::sh::irradiance::Evaluator::new(c.bands()));
+    let eval = |d: [f64; 3]| match (a.quantity, &nine) {
+        (Quantity::Irradiance, Some(n)) => sh9::irradiance(n, d),
+        (Quantity::Reconstruction, Some(n)) => n.radiance(d),
+        (Quantity::Irradiance, None) => ev.borrow_mut().eval(&e, d),
+        (Quantity::Reconstruction, None) => ev.borrow_mut().eval(&c, d),
     };
     let mut text = String::new();
     if a.json {

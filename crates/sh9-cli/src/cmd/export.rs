@@ -6,7 +6,9 @@ use crate::num::{sig, signed_sig};
 use crate::output;
 use clap::Args;
 use serde_json::{json, Map, Value};
-use sh9::ringing::{min_irradiance, Minimum};
+use sh9::ringing::min_irradiance;
+use sh9::sh::window::{self as shw, MinE};
+use sh9::sh::ShN;
 use sh9::window::{self, Window};
 use sh9::{Frame, ShCoeffs};
 use sh9_export::Format;
@@ -18,7 +20,8 @@ const EXAMPLES: &str = "Examples:
   sh9 export sky.hdr --format babylon      # a map: projected as sh9 coeffs does
   sh9 export sky.json --format glsl -o sh.glsl   # irradiance(n), values inline
   sh9 export sky.json --format filament --window auto
-  sh9 export sky.json --format unity --rotate 90,0,0";
+  sh9 export sky.json --format unity --rotate 90,0,0
+  sh9 export sky.hdr --bands 9 --format json   # 81 coefficients per channel";
 
 /// Flags that shape the coefficients and choose the output form.
 #[derive(Args, Debug, Clone, Default)]
@@ -150,12 +153,75 @@ pub struct WindowReport {
 pub struct Shaping {
     pub notes: Vec<String>,
     pub window: Option<WindowReport>,
-    /// Exact min of E(n) per channel, direction in the output frame.
-    pub min: Option<[Minimum; 3]>,
+    /// Min of E(n) per channel, direction in the output frame: exact up to
+    /// four bands, sampled from five on (`sh9::sh::window`).
+    pub min: Option<MinE>,
 }
 
-fn worst(m: &[Minimum; 3]) -> f64 {
-    m.iter().map(|x| x.value).fold(f64::INFINITY, f64::min)
+/// The exact minimum of the nine coefficients' E, as a [`MinE`].
+pub fn min_nine(c: &ShCoeffs) -> MinE {
+    MinE {
+        channels: min_irradiance(c),
+        exact: true,
+    }
+}
+
+/// The window the flags ask for.
+enum WindowAsk {
+    /// A family at a given cutoff.
+    Fixed(Window, f64),
+    /// The mildest cutoff with E >= 0, of one family or the best of several.
+    Auto(Vec<Window>),
+}
+
+fn window_ask(a: &ShapeArgs) -> Result<Option<WindowAsk>> {
+    let Some(w) = &a.window else {
+        return Ok(None);
+    };
+    let cutoff = match a.window_cutoff.as_deref().map(|s| s.to_ascii_lowercase()) {
+        None => None,
+        Some(s) if s == "auto" => None,
+        Some(s) => match s.parse::<f64>() {
+            Ok(v) if v.is_finite() && v > 0.0 => Some(v),
+            _ => {
+                return Err(CliError::usage(format!(
+                    "--window-cutoff '{s}': expected a positive number or auto"
+                )))
+            }
+        },
+    };
+    if w.eq_ignore_ascii_case("auto") {
+        if cutoff.is_some() {
+            return Err(CliError::usage(
+                "--window auto chooses the cutoff itself; drop --window-cutoff or name a window",
+            ));
+        }
+        return Ok(Some(WindowAsk::Auto(Window::ALL.to_vec())));
+    }
+    let f = Window::from_name(w).ok_or_else(|| {
+        CliError::usage(format!(
+            "--window '{w}': expected hann, lanczos, sinc4 or auto"
+        ))
+    })?;
+    Ok(Some(match cutoff {
+        Some(c) => WindowAsk::Fixed(f, c),
+        None => WindowAsk::Auto(vec![f]),
+    }))
+}
+
+fn window_note(report: &WindowReport) -> String {
+    match report.cutoff {
+        Some(c) => format!(
+            "windowed: {} cutoff {}{}; energy of E changed {} (relative), max |dE| {} ({} of max E)",
+            report.family.name(),
+            sig(c, 6),
+            if report.auto { " (auto: largest cutoff with E >= 0)" } else { "" },
+            signed_sig(report.change.energy_rel, 3),
+            sig(report.change.max_abs_diff, 6),
+            sig(report.change.max_rel_diff, 3)
+        ),
+        None => "window auto: E(n) >= 0 already, no window applied".into(),
+    }
 }
 
 /// Applies rotation then window to probe-frame coefficients.
@@ -166,36 +232,11 @@ pub fn shape(c: &ShCoeffs, a: &ShapeArgs) -> Result<(ShCoeffs, Shaping)> {
         out = sh9::rotation::rotate(&out, &r);
         sh.notes.push(note);
     }
-    if let Some(w) = &a.window {
+    if let Some(ask) = window_ask(a)? {
         let before = out;
-        let min_before = worst(&min_irradiance(&before));
-        let cutoff = match a.window_cutoff.as_deref().map(|s| s.to_ascii_lowercase()) {
-            None => None,
-            Some(s) if s == "auto" => None,
-            Some(s) => match s.parse::<f64>() {
-                Ok(v) if v.is_finite() && v > 0.0 => Some(v),
-                _ => {
-                    return Err(CliError::usage(format!(
-                        "--window-cutoff '{s}': expected a positive number or auto"
-                    )))
-                }
-            },
-        };
-        let families: Vec<Window> = if w.eq_ignore_ascii_case("auto") {
-            if cutoff.is_some() {
-                return Err(CliError::usage("--window auto chooses the cutoff itself; drop --window-cutoff or name a window"));
-            }
-            Window::ALL.to_vec()
-        } else {
-            vec![Window::from_name(w).ok_or_else(|| {
-                CliError::usage(format!(
-                    "--window '{w}': expected hann, lanczos, sinc4 or auto"
-                ))
-            })?]
-        };
-        let report = match cutoff {
-            Some(cut) => {
-                let f = families[0];
+        let min_before = min_nine(&before).worst();
+        let report = match ask {
+            WindowAsk::Fixed(f, cut) => {
                 out = window::apply(&before, f, cut);
                 WindowReport {
                     family: f,
@@ -205,19 +246,8 @@ pub fn shape(c: &ShCoeffs, a: &ShapeArgs) -> Result<(ShCoeffs, Shaping)> {
                     min_before,
                 }
             }
-            None => {
-                let mut best: Option<(Window, window::AutoWindow)> = None;
-                for f in families {
-                    let r = window::auto(&before, f).map_err(CliError::runtime)?;
-                    let better = match &best {
-                        None => true,
-                        Some((_, b)) => r.change.max_abs_diff < b.change.max_abs_diff,
-                    };
-                    if better {
-                        best = Some((f, r));
-                    }
-                }
-                let (f, r) = best.expect("at least one family");
+            WindowAsk::Auto(families) => {
+                let (f, r) = window::auto_best(&before, &families).map_err(CliError::runtime)?;
                 out = r.coeffs;
                 WindowReport {
                     family: f,
@@ -228,41 +258,90 @@ pub fn shape(c: &ShCoeffs, a: &ShapeArgs) -> Result<(ShCoeffs, Shaping)> {
                 }
             }
         };
-        sh.notes.push(match report.cutoff {
-            Some(c) => format!(
-                "windowed: {} cutoff {}{}; energy of E changed {} (relative), max |dE| {} ({} of max E)",
-                report.family.name(),
-                sig(c, 6),
-                if report.auto { " (auto: largest cutoff with E >= 0)" } else { "" },
-                signed_sig(report.change.energy_rel, 3),
-                sig(report.change.max_abs_diff, 6),
-                sig(report.change.max_rel_diff, 3)
-            ),
-            None => "window auto: E(n) >= 0 already, no window applied".into(),
-        });
+        sh.notes.push(window_note(&report));
         sh.window = Some(report);
     }
     Ok((out, sh))
 }
 
-fn min_json(m: &[Minimum; 3]) -> Value {
+/// [`shape`] for any number of bands: three bands are [`shape`] itself
+/// (bit for bit); others rotate by `sh9::sh::rotate` and window with the
+/// minimum of E of all N bands (`sh9::sh::window`: exact up to four bands,
+/// sampled from five on).
+pub fn shape_bands(c: &ShN, a: &ShapeArgs) -> Result<(ShN, Shaping)> {
+    if c.bands() == 3 {
+        let (out, sh) = shape(&c.nine(), a)?;
+        return Ok((ShN::from_nine(&out), sh));
+    }
+    let mut out = c.clone();
+    let mut sh = Shaping::default();
+    if let Some((r, note)) = rotation(a)? {
+        out = sh9::sh::rotate::rotate(&out, &r);
+        sh.notes.push(note);
+    }
+    if let Some(ask) = window_ask(a)? {
+        let before = out.clone();
+        let min_before = shw::min_irradiance(&before).worst();
+        let report = match ask {
+            WindowAsk::Fixed(f, cut) => {
+                out = shw::apply(&before, f, cut);
+                WindowReport {
+                    family: f,
+                    cutoff: Some(cut),
+                    auto: false,
+                    change: shw::change(&before, &out),
+                    min_before,
+                }
+            }
+            WindowAsk::Auto(families) => {
+                let (f, r) = shw::auto_best(&before, &families).map_err(CliError::runtime)?;
+                out = r.coeffs;
+                WindowReport {
+                    family: f,
+                    cutoff: r.cutoff,
+                    auto: true,
+                    change: r.change,
+                    min_before,
+                }
+            }
+        };
+        sh.notes.push(window_note(&report));
+        sh.window = Some(report);
+    }
+    Ok((out, sh))
+}
+
+/// `min_irradiance` of a document; `bands` says which E it is the minimum of.
+fn min_json(m: &MinE, bands: usize) -> Value {
     let ch = ["R", "G", "B"];
     let per: Map<String, Value> = m
+        .channels
         .iter()
         .zip(ch)
         .map(|(x, c)| (c.to_string(), json!({"value": x.value, "direction": x.dir})))
         .collect();
-    json!({
-        "description": "exact minimum over the unit sphere of E(n) per channel (trust-region solution of the 4x4 quadratic form, not sampled), direction in this document's frame",
+    let description = match (bands, m.exact) {
+        (3, _) => "exact minimum over the unit sphere of E(n) per channel (trust-region solution of the 4x4 quadratic form, not sampled), direction in this document's frame".to_string(),
+        (_, true) => format!("exact minimum over the unit sphere of E(n) of all {bands} bands per channel (A_3 = 0, so E is the 4x4 quadratic form of the first nine; trust-region solution, not sampled), direction in this document's frame"),
+        (_, false) => format!("minimum of E(n) of all {bands} bands per channel found by sampling {} Fibonacci-sphere normals and refining by local search: a value E reaches (an upper bound of the true minimum, which has no closed form beyond l = 4), direction in this document's frame", shw::SAMPLES),
+    };
+    let mut v = json!({
+        "description": description,
         "channels": per,
-        "negative": worst(m) < 0.0,
-    })
+        "negative": m.worst() < 0.0,
+    });
+    // Three bands keep the document they always had (always exact).
+    if bands != 3 {
+        v["exact"] = json!(m.exact);
+    }
+    v
 }
 
-/// Adds `min_irradiance` (and the window report) to a coefficients document.
-pub fn extend_document(m: &mut Map<String, Value>, sh: &Shaping) {
+/// Adds `min_irradiance` (and the window report) to a coefficients
+/// document of `bands` bands.
+pub fn extend_document(m: &mut Map<String, Value>, sh: &Shaping, bands: usize) {
     if let Some(min) = &sh.min {
-        m.insert("min_irradiance".into(), min_json(min));
+        m.insert("min_irradiance".into(), min_json(min, bands));
     }
     if let Some(w) = &sh.window {
         m.insert(
@@ -288,7 +367,7 @@ pub fn table_lines(sh: &Shaping) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
     if let Some(min) = &sh.min {
-        for (x, c) in min.iter().zip(["R", "G", "B"]) {
+        for (x, c) in min.channels.iter().zip(["R", "G", "B"]) {
             let _ = writeln!(
                 s,
                 "min_irradiance {c} {:>12.6} at ({:.4}, {:.4}, {:.4}){}",
@@ -313,7 +392,7 @@ pub fn table_lines(sh: &Shaping) -> String {
 /// The warning printed on stderr when E(n) < 0 somewhere.
 pub fn ringing_warning(name: &str, sh: &Shaping) -> Option<String> {
     let min = sh.min.as_ref()?;
-    let w = worst(min);
+    let w = min.worst();
     (w < 0.0).then(|| {
         format!("{name}: irradiance goes negative (min E = {w:.6}) on the side away from the brightest light (ringing); --window auto removes it")
     })
@@ -354,6 +433,12 @@ pub struct ExportArgs {
     #[command(flatten)]
     pub shape: ShapeArgs,
 
+    /// Number of SH bands N (1 to 32). A map: projected onto N bands
+    /// (default 3). A JSON: its own count (the `bands` field), or fewer
+    /// (its first N bands). Engine formats hold nine values: N <= 3.
+    #[arg(long, value_name = "N", value_parser = crate::cmd::bands::parse_bands)]
+    pub bands: Option<usize>,
+
     /// Frame for glsl, hlsl, wgsl, gltf, matrix, json and table: probe or threejs.
     #[arg(long, default_value = "probe", value_parser = crate::cmd::coeffs::parse_frame)]
     pub frame: Frame,
@@ -364,43 +449,15 @@ pub struct ExportArgs {
 }
 
 pub fn run(a: ExportArgs) -> Result<()> {
-    let input = crate::coeffs_input::load_coeffs(Some(&a.input), &a.env)?;
+    let input = crate::coeffs_input::load_coeffs(Some(&a.input), &a.env, a.bands)?;
     for w in &input.warnings {
         eprintln!("warning: {w}");
     }
-    let (name, probe) = (input.name, input.coeffs);
-    let (shaped, mut sh) = shape(&probe, &a.shape)?;
-    let in_frame = sh9::frame::convert(&shaped, Frame::Probe, a.frame);
-    sh.min = Some(min_irradiance(&in_frame));
-    if let Some(w) = ringing_warning(&name, &sh) {
-        eprintln!("warning: {w}");
-    }
-    let body = match a.shape.format.unwrap_or(OutForm::Json) {
-        OutForm::Export(f) => export_text(f, &name, &shaped, a.frame, sh.notes.clone()),
-        OutForm::Json | OutForm::Table => {
-            let mut m = output::convention_fields(a.frame);
-            m.insert("input".into(), json!(name));
-            m.insert("coefficients".into(), output::coeffs_json(&in_frame));
-            m.insert(
-                "irradiance_matrices".into(),
-                output::matrices_json(&in_frame),
-            );
-            extend_document(&mut m, &sh);
-            if a.shape.format == Some(OutForm::Table) {
-                let mut s = String::new();
-                for (i, n) in sh9::basis::NAMES.iter().enumerate() {
-                    let c = in_frame.c[i];
-                    s.push_str(&format!(
-                        "{n:>6} {:>12.6} {:>12.6} {:>12.6}\n",
-                        c[0], c[1], c[2]
-                    ));
-                }
-                s.push_str(&table_lines(&sh));
-                s
-            } else {
-                serde_json::to_string_pretty(&Value::Object(m)).unwrap_or_default() + "\n"
-            }
-        }
+    let name = input.name;
+    let body = if input.coeffs.bands() == 3 {
+        nine_body(&a, &name, &input.coeffs.nine())?
+    } else {
+        bands_body(&a, &name, &input.coeffs)?
     };
     match &a.output {
         Some(p) => sh9_io::write_atomic(p, |w| {
@@ -413,6 +470,85 @@ pub fn run(a: ExportArgs) -> Result<()> {
         None => crate::stdout::write(&body)?,
     }
     Ok(())
+}
+
+/// The output of nine probe-frame coefficients (the export as it has
+/// always been).
+fn nine_body(a: &ExportArgs, name: &str, probe: &ShCoeffs) -> Result<String> {
+    let (shaped, mut sh) = shape(probe, &a.shape)?;
+    let in_frame = sh9::frame::convert(&shaped, Frame::Probe, a.frame);
+    sh.min = Some(min_nine(&in_frame));
+    if let Some(w) = ringing_warning(name, &sh) {
+        eprintln!("warning: {w}");
+    }
+    let rows = crate::cmd::bands::table_rows(&in_frame, None);
+    Ok(match a.shape.format.unwrap_or(OutForm::Json) {
+        OutForm::Export(f) => export_text(f, name, &shaped, a.frame, sh.notes.clone()),
+        form => {
+            let mut m = output::convention_fields(a.frame);
+            m.insert("input".into(), json!(name));
+            m.insert("coefficients".into(), output::coeffs_json(&in_frame));
+            m.insert(
+                "irradiance_matrices".into(),
+                output::matrices_json(&in_frame),
+            );
+            extend_document(&mut m, &sh, 3);
+            document_text(form, m, &rows, &sh)
+        }
+    })
+}
+
+/// The output of N != 3 bands (probe frame): engine formats hold nine
+/// values, so they take only N < 3 (zero-padded, exact); the JSON and the
+/// table carry every band.
+fn bands_body(a: &ExportArgs, name: &str, probe: &ShN) -> Result<String> {
+    let bands = probe.bands();
+    if let Some(f) = export_name(&a.shape).filter(|_| bands > 3) {
+        return Err(CliError::usage(format!(
+            "--format {f} holds nine coefficients (bands l <= 2) and {name} has {bands} bands; pass --bands 3 to export its first nine, or use --format json or table"
+        )));
+    }
+    let (shaped, mut sh) = shape_bands(probe, &a.shape)?;
+    let in_frame = sh9::sh::rotate::convert_frame(&shaped, Frame::Probe, a.frame);
+    sh.min = Some(shw::min_irradiance(&in_frame));
+    if let Some(w) = ringing_warning(name, &sh) {
+        eprintln!("warning: {w}");
+    }
+    let nine = in_frame.nine();
+    let rows = crate::cmd::bands::table_rows(&nine, Some(&in_frame));
+    Ok(match a.shape.format.unwrap_or(OutForm::Json) {
+        OutForm::Export(f) => export_text(f, name, &shaped.nine(), a.frame, sh.notes.clone()),
+        form => {
+            let mut m = output::convention_fields(a.frame);
+            m.insert("input".into(), json!(name));
+            m.insert("irradiance_matrices".into(), output::matrices_json(&nine));
+            extend_document(&mut m, &sh, bands);
+            crate::cmd::bands::extend_document(&mut m, bands, Some(&in_frame));
+            document_text(form, m, &rows, &sh)
+        }
+    })
+}
+
+/// The JSON document, or the table of `rows` with the shaping lines.
+fn document_text(
+    form: OutForm,
+    m: Map<String, Value>,
+    rows: &[(String, [f64; 3])],
+    sh: &Shaping,
+) -> String {
+    if form == OutForm::Table {
+        let mut s = String::new();
+        for (n, c) in rows {
+            s.push_str(&format!(
+                "{n:>6} {:>12.6} {:>12.6} {:>12.6}\n",
+                c[0], c[1], c[2]
+            ));
+        }
+        s.push_str(&table_lines(sh));
+        s
+    } else {
+        serde_json::to_string_pretty(&Value::Object(m)).unwrap_or_default() + "\n"
+    }
 }
 
 // ---- hooks used by `sh9 coeffs` (crate::cmd::coeffs) ----
@@ -429,7 +565,7 @@ pub fn shape_result(
         u => u,
     })?;
     r.coeffs = sh9::frame::convert(&shaped, Frame::Probe, r.frame);
-    sh.min = Some(min_irradiance(&r.coeffs));
+    sh.min = Some(min_nine(&r.coeffs));
     r.shaping = sh;
     Ok(r)
 }

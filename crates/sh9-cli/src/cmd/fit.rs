@@ -167,10 +167,11 @@ fn options(a: &FitArgs) -> Result<FitOptions> {
             let prior = match &a.prior {
                 None => ShCoeffs::zero(),
                 Some(p) => {
-                    let text = std::fs::read_to_string(p).map_err(|e| {
-                        CliError::runtime(format!("{}: cannot read: {e}", p.display()))
-                    })?;
-                    crate::output::read_coeffs_json(&text, &p.display().to_string())?
+                    let (c, warning) = crate::coeffs_input::read_nine_file(p, "the --prior")?;
+                    if let Some(w) = warning {
+                        eprintln!("warning: {w}");
+                    }
+                    c
                 }
             };
             Some(Tikhonov { lambda, prior })

@@ -128,7 +128,7 @@ pub fn document(r: &FitReport, sh: &Shaping) -> Map<String, Value> {
     );
     m.insert("warnings".into(), json!(r.warnings));
     m.insert("fit".into(), fit_json(r));
-    export::extend_document(&mut m, sh);
+    export::extend_document(&mut m, sh, 3);
     m
 }
 
@@ -195,7 +195,7 @@ pub fn table(r: &FitReport, sh: &Shaping) -> String {
 /// Prints the chosen form on stdout.
 pub fn print(r: &FitReport, form: OutForm) -> crate::error::Result<()> {
     let sh = Shaping {
-        min: Some(sh9::ringing::min_irradiance(&r.fit.coeffs)),
+        min: Some(export::min_nine(&r.fit.coeffs)),
         ..Default::default()
     };
     if let Some(w) = export::ringing_warning(&r.name, &sh) {

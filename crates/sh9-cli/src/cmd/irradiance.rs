@@ -1,5 +1,6 @@
 //! `sh9 irradiance`: an irradiance environment map, from the nine
-//! coefficients (RH2001 eq. 11-12, O(T)) or by the brute-force hemispherical
+//! coefficients (RH2001 eq. 11-12, O(T)) or any number of bands
+//! (`sh9::sh::map`, also the radiance reconstruction), or by the brute-force hemispherical
 //! sum over every input texel (O(T S)), in any output layout. Also the parts
 //! `sh9 compare` shares: output-layout sizing and limits, the brute-force
 //! run with its progress bar, Ctrl-C handling.
@@ -20,6 +21,8 @@ const EXAMPLES: &str = "Examples:
   sh9 irradiance grace_probe.hdr -o irr.hdr --out-layout angular --size 256
   # E/pi, as a tone-mapped sRGB preview:
   sh9 irradiance sky.exr -o irr.png --quantity radiance
+  # the sky as 9 bands (81 coefficients) reconstruct it, sum L_lm Y_lm:
+  sh9 irradiance sky.exr -o sky9.exr --quantity reconstruction --bands 9
   # the exact hemispherical sum, O(T S):
   sh9 irradiance stpeters_cross.hdr -o exact.exr --method brute --size 32
   sh9 irradiance --faces px.hdr nx.hdr py.hdr ny.hdr pz.hdr nz.hdr \\
@@ -81,11 +84,17 @@ pub struct Args {
     #[arg(long, value_enum, default_value_t = Method::Sh)]
     pub method: Method,
 
-    /// What the map holds: irradiance (E, input radiance units x sr; pi L
-    /// under a constant sky of radiance L) or radiance (E/pi, the radiance
-    /// of a white Lambertian surface; L under a constant sky).
-    #[arg(long, default_value = "irradiance", value_parser = parse_quantity)]
+    /// What the map holds, one of:
+    ///   irradiance: E, input radiance x sr (pi L under a constant sky L);
+    ///   radiance: E/pi, the radiance of a white Lambertian surface;
+    ///   reconstruction: sum L_lm Y_lm, the sky itself as the bands hold it.
+    #[arg(long, default_value = "irradiance", value_parser = parse_quantity, verbatim_doc_comment)]
     pub quantity: Quantity,
+
+    /// Number of SH bands N (1 to 32; default 3, the nine coefficients) of
+    /// --method sh: E with the exact A_l of every l, or the reconstruction.
+    #[arg(long, default_value_t = 3, value_name = "N", value_parser = crate::cmd::bands::parse_bands)]
+    pub bands: usize,
 
     /// For .png/.jpg only: multiply by FACTOR before clamping to [0, 1] and
     /// sRGB encoding; `auto` maps the brightest texel to white.
@@ -119,8 +128,38 @@ fn parse_preview_exposure(s: &str) -> std::result::Result<PreviewExposure, Strin
 }
 
 pub fn parse_quantity(s: &str) -> std::result::Result<Quantity, String> {
-    Quantity::from_name(s)
-        .ok_or_else(|| format!("unknown quantity '{s}' (expected irradiance or radiance)"))
+    Quantity::from_name(s).ok_or_else(|| {
+        format!("unknown quantity '{s}' (expected irradiance, radiance or reconstruction)")
+    })
+}
+
+/// `--method brute` is the exact E (or E/pi): it has no bands and no
+/// reconstruction.
+fn check_brute(args: &Args) -> Result<()> {
+    if args.method != Method::Brute {
+        return Ok(());
+    }
+    if args.quantity.scale().is_none() {
+        return Err(CliError::usage(
+            "--quantity reconstruction is the sum of the SH bands; --method brute computes the exact irradiance (use --method sh)",
+        ));
+    }
+    if args.bands != 3 {
+        return Err(CliError::usage(format!(
+            "--bands {} applies to --method sh; --method brute is the exact sum, with no bands",
+            args.bands
+        )));
+    }
+    Ok(())
+}
+
+/// What the summary line calls the quantity.
+fn quantity_symbol(q: Quantity) -> &'static str {
+    match q {
+        Quantity::Irradiance => "E",
+        Quantity::Radiance => "E/pi",
+        Quantity::Reconstruction => "sum L_lm Y_lm",
+    }
 }
 
 /// The output layout of `kind` at `size`, within the limits unless `force`.
@@ -263,18 +302,23 @@ pub fn run(args: Args) -> Result<()> {
     }
     crate::input::refuse_output_onto_inputs(&args.output, args.file.as_deref(), &args.env)?;
     sh9_io::check_writable(&args.output)?;
+    check_brute(&args)?;
     let input = load_env(args.file.as_deref(), &args.env)?;
     for w in &input.warnings {
         eprintln!("warning: {w}");
     }
-    let scale = args.quantity.scale();
     let t0 = Instant::now();
     let data: Vec<f32> = match args.method {
-        Method::Sh => {
+        Method::Sh if args.bands == 3 => {
             let c = crate::output::project(&input, args.env.exposure)?;
             irrmap::irradiance_image(&c, &out, args.quantity)
         }
+        Method::Sh => {
+            let c = crate::output::project_bands(&input, args.env.exposure, args.bands)?;
+            sh9::sh::map::image(&c, &out, args.quantity)
+        }
         Method::Brute => {
+            let scale = args.quantity.scale().expect("checked by check_brute");
             check_budget(&out, input_texels(&input), args.force)?;
             let b = brute_force(&input, &out, show_progress(args.progress))?;
             b.values
@@ -292,15 +336,12 @@ pub fn run(args: Args) -> Result<()> {
         out.width(),
         out.height(),
         args.quantity.name(),
-        if args.quantity == Quantity::Irradiance {
-            "E"
-        } else {
-            "E/pi"
-        },
+        quantity_symbol(args.quantity),
         input.name,
-        match args.method {
-            Method::Sh => "from the nine coefficients",
-            Method::Brute => "by the exact sum over every input texel",
+        match (args.method, args.bands) {
+            (Method::Sh, 3) => "from the nine coefficients".to_string(),
+            (Method::Sh, n) => format!("from {n} bands ({} coefficients)", n * n),
+            (Method::Brute, _) => "by the exact sum over every input texel".to_string(),
         },
         secs
     ))

@@ -274,7 +274,11 @@ pub fn prepare_lighting(a: &RenderArgs) -> Result<Prepared> {
         None
     };
     let mut coeffs = if let Some(p) = &a.coeffs {
-        crate::coeffs_input::read_coeffs_file(p)?
+        let (c, warning) = crate::coeffs_input::read_nine_file(p, "sh9 render")?;
+        if let Some(w) = warning {
+            eprintln!("warning: {w}");
+        }
+        c
     } else if a.only {
         ShCoeffs::zero()
     } else {

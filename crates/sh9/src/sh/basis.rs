@@ -21,6 +21,9 @@
 use super::{index, legendre::tri_len};
 use std::f64::consts::PI;
 
+/// Directions [`Basis::accumulate`] takes at a time.
+pub const LANES: usize = 4;
+
 /// Precomputed recurrence constants for `bands` bands.
 #[derive(Clone, Debug)]
 pub struct Basis {
@@ -115,6 +118,72 @@ impl Basis {
                 let (a, b) = self.ab[l * (l + 1) / 2 + m];
                 let q = a * z * q1 - b * q2;
                 self.put(out, l, mi, q, c, s);
+                q2 = q1;
+                q1 = q;
+            }
+        }
+    }
+
+    /// Adds `Y_lm(d_k) w_k` over a batch of [`LANES`] directions `d_k` with
+    /// RGB weights `w_k` (radiance times solid angle; zero pads a short
+    /// batch) to `sums[index(l, m)]`, for `l >= lo`. The same recurrence as
+    /// [`Basis::eval`] run on the lanes side by side: its steps along l
+    /// depend on each other, so one direction at a time waits on every
+    /// multiply, while independent lanes keep the arithmetic busy (and no
+    /// `Y` buffer is written and read back).
+    pub fn accumulate(
+        &self,
+        d: &[[f64; 3]; LANES],
+        w: &[[f64; 3]; LANES],
+        lo: usize,
+        sums: &mut [[f64; 3]],
+    ) {
+        let bands = self.bands;
+        let sums = &mut sums[..bands * bands];
+        let z: [f64; LANES] = std::array::from_fn(|k| d[k][2]);
+        let mut c = [1.0f64; LANES];
+        let mut s = [0.0f64; LANES];
+        for m in 0..bands {
+            if m > 0 {
+                for k in 0..LANES {
+                    let [x, y, _] = d[k];
+                    (c[k], s[k]) = (x * c[k] - y * s[k], x * s[k] + y * c[k]);
+                }
+            }
+            // The weights times the azimuthal factors of this m.
+            let wc: [[f64; 3]; LANES] = std::array::from_fn(|k| w[k].map(|v| v * c[k]));
+            let ws: [[f64; 3]; LANES] = std::array::from_fn(|k| w[k].map(|v| v * s[k]));
+            let emit = |sums: &mut [[f64; 3]], l: usize, q: &[f64; LANES]| {
+                if l < lo {
+                    return;
+                }
+                let base = l * (l + 1);
+                let dot = |wt: &[[f64; 3]; LANES], ch: usize| -> f64 {
+                    (0..LANES).map(|k| q[k] * wt[k][ch]).sum()
+                };
+                if m == 0 {
+                    for ch in 0..3 {
+                        sums[base][ch] += dot(w, ch);
+                    }
+                } else {
+                    for ch in 0..3 {
+                        sums[base + m][ch] += dot(&wc, ch);
+                        sums[base - m][ch] += dot(&ws, ch);
+                    }
+                }
+            };
+            let mut q2 = [self.seed[m]; LANES];
+            emit(sums, m, &q2);
+            if m + 1 >= bands {
+                continue;
+            }
+            let f = self.first[m];
+            let mut q1: [f64; LANES] = std::array::from_fn(|k| f * z[k] * q2[k]);
+            emit(sums, m + 1, &q1);
+            for l in m + 2..bands {
+                let (a, b) = self.ab[l * (l + 1) / 2 + m];
+                let q: [f64; LANES] = std::array::from_fn(|k| a * z[k] * q1[k] - b * q2[k]);
+                emit(sums, l, &q);
                 q2 = q1;
                 q1 = q;
             }

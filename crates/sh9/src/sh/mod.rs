@@ -18,7 +18,9 @@
 //! Pieces: [`basis`] (evaluation by recurrence), [`legendre`] (associated
 //! Legendre functions and their exact integrals), [`project`](mod@project) (projection of
 //! every layout), [`irradiance`] (Funk-Hecke `A_l` for every l, irradiance
-//! and radiance reconstruction), [`rotate`] (Ivanic-Ruedenberg), [`window`].
+//! and radiance reconstruction), [`map`] (maps of E or the reconstruction in
+//! any layout), [`rotate`] (Ivanic-Ruedenberg), [`window`] (windows, the
+//! minimum of E, the automatic window).
 
 pub mod basis;
 mod coeffs;
@@ -26,6 +28,7 @@ mod error;
 pub mod irradiance;
 mod latlong;
 pub mod legendre;
+pub mod map;
 pub mod project;
 pub mod rotate;
 pub mod window;

@@ -14,7 +14,7 @@
 //! Rows are summed in fixed blocks merged in order (as the nine-coefficient
 //! path), so the result is the same bits on any thread count.
 
-use super::basis::Basis;
+use super::basis::{Basis, LANES};
 use super::latlong::{LatLongTables, PRIMED_TO_PROBE};
 use super::legendre::tri_len;
 use super::{check_bands, n_coeffs, rotate, BandsError, ShN};
@@ -112,7 +112,7 @@ fn project_bands(img: &ImageView, layout: &EnvLayout, bands: usize, lo: usize) -
                     let mut acc = TexelAcc::new(&basis, lo);
                     let row = img.row(y);
                     c.visit_row(y, |x, d, w| acc.add(d, w, &row[3 * x..3 * x + 3]));
-                    acc.sums
+                    acc.finish()
                 },
                 zero,
                 merge,
@@ -122,37 +122,57 @@ fn project_bands(img: &ImageView, layout: &EnvLayout, bands: usize, lo: usize) -
     ShN::from_rows(sums).expect("bands checked")
 }
 
-/// Per-texel accumulation of `L Y_lm dOmega` for storage indices from `lo^2`.
+/// Per-texel accumulation of `L Y_lm dOmega` for degrees `l >= lo`, in
+/// batches of [`LANES`] texels ([`Basis::accumulate`]); [`TexelAcc::finish`]
+/// adds the last, short batch. Texels are batched in row order, so the
+/// sums do not depend on the thread count.
 struct TexelAcc<'a> {
     basis: &'a Basis,
-    first: usize,
-    y: Vec<f64>,
+    lo: usize,
+    dirs: [[f64; 3]; LANES],
+    weights: [[f64; 3]; LANES],
+    len: usize,
     sums: Sums,
 }
 
 impl<'a> TexelAcc<'a> {
     fn new(basis: &'a Basis, lo: usize) -> Self {
-        let n = n_coeffs(basis.bands());
         Self {
             basis,
-            first: lo * lo,
-            y: vec![0.0; n],
-            sums: vec![[0.0; 3]; n],
+            lo,
+            dirs: [[0.0, 0.0, 1.0]; LANES],
+            weights: [[0.0; 3]; LANES],
+            len: 0,
+            sums: vec![[0.0; 3]; n_coeffs(basis.bands())],
         }
     }
 
     #[inline(always)]
     fn add(&mut self, d: [f64; 3], w: f64, p: &[f32]) {
-        self.basis.eval(d, &mut self.y);
-        let wl = [w * p[0] as f64, w * p[1] as f64, w * p[2] as f64];
-        for (s, yi) in self.sums[self.first..]
-            .iter_mut()
-            .zip(self.y[self.first..].iter())
-        {
-            s[0] += yi * wl[0];
-            s[1] += yi * wl[1];
-            s[2] += yi * wl[2];
+        self.dirs[self.len] = d;
+        self.weights[self.len] = [w * p[0] as f64, w * p[1] as f64, w * p[2] as f64];
+        self.len += 1;
+        if self.len == LANES {
+            self.flush();
         }
+    }
+
+    fn flush(&mut self) {
+        // Unused lanes weigh zero (and point at +z: any unit vector).
+        for k in self.len..LANES {
+            self.dirs[k] = [0.0, 0.0, 1.0];
+            self.weights[k] = [0.0; 3];
+        }
+        self.basis
+            .accumulate(&self.dirs, &self.weights, self.lo, &mut self.sums);
+        self.len = 0;
+    }
+
+    fn finish(mut self) -> Sums {
+        if self.len > 0 {
+            self.flush();
+        }
+        self.sums
     }
 }
 
@@ -174,7 +194,7 @@ fn table_row(
             acc.add([d[0] as f64, d[1] as f64, d[2] as f64], w, p);
         }
     }
-    acc.sums
+    acc.finish()
 }
 
 /// One latlong row in the primed frame (see [`super::latlong`]): the column
