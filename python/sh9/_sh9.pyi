@@ -157,19 +157,23 @@ def irradiance(coeffs: _Array, normals: _Array) -> _F64:
     ...
 
 def irradiance_map(coeffs: _Array, layout: str, size: int, frame: str = "probe", quantity: str = "irradiance") -> _F32:
-    """An irradiance environment map: E (or E/pi) at the direction of every
-    texel, by the core's ``sh9::irrmap`` (the code of ``sh9 irradiance``).
+    """An irradiance environment map: E (or E/pi, or the radiance
+    reconstruction) at the direction of every texel, by the core's
+    ``sh9::irrmap`` and ``sh9::sh::map`` (the code of ``sh9 irradiance``).
 
     ``coeffs``: ``(9, 3)`` raw L_lm in ``frame`` (``"probe"`` or
-    ``"threejs"``). ``layout``: ``"latlong"``, ``"angular"``,
+    ``"threejs"``), or ``(N*N, 3)`` for any number of bands N
+    (``project(..., bands=N)``; E with the exact ``A_l`` of every l). ``layout``: ``"latlong"``, ``"angular"``,
     ``"mirrorball"``, ``"vcross"``, ``"hcross"`` or ``"faces"``; ``size``: its
     characteristic size (a latlong's height, so ``2*size x size``; the side
     of a square probe; a cube face's edge: vcross ``3*size x 4*size``, hcross
     ``4*size x 3*size``, faces ``size x 6*size``). Texel directions are those
     of the layout in the probe frame (see the README's Conventions).
     ``quantity``: ``"irradiance"`` (E, radiance unit x sr; pi L under a
-    constant environment L) or ``"radiance"`` (E / pi: the radiance of a
-    white Lambertian surface, what many engines store).
+    constant environment L), ``"radiance"`` (E / pi: the radiance of a
+    white Lambertian surface, what many engines store) or
+    ``"reconstruction"`` (``sum L_lm Y_lm``: the environment itself as the
+    bands hold it, what ``radiance()`` evaluates at given directions).
 
     Returns float32 ``(H, W, 3)``, row 0 at the top, 0 in texels that hold
     no direction (outside a probe's disc, the empty parts of a cross). The

@@ -118,7 +118,7 @@ def rel_max(a: np.ndarray, b: np.ndarray) -> float:
 def test_five_bands_latlong_equal_scipy() -> None:
     # The Grace Cathedral latlong, box-filtered to 128 x 64 to keep the
     # reference quick. 1e-8 relative to the largest coefficient (the issue's
-    # bound; measured ~1e-14, rounding).
+    # bound; both integrate each texel exactly, to rounding: measured 9.7e-16).
     img = box_down(sh9.load(PROBES / "latlong" / "grace_latlong_512x256.hdr"), 4)
     got = sh9.project(img, "latlong", bands=5)
     assert got.shape == (25, 3)
@@ -131,6 +131,7 @@ def test_five_bands_cross_equal_scipy() -> None:
     k = max(1, (w // 3) // 64)  # face edge ~64 texels
     img = box_down(img[: (h // (4 * k)) * 4 * k, : (w // (3 * k)) * 3 * k], k)
     got = sh9.project(img, "vcross", bands=5)
+    # The issue's bound; the same texel-centre rule in both: measured 4.4e-15.
     assert rel_max(got, vcross_reference(img, 5)) < 1e-8
 
 
@@ -166,6 +167,41 @@ def test_irradiance_radiance_and_rotation_of_any_order() -> None:
     cr = sh9.rotate(c, rot)
     assert cr.shape == (36, 3)
     assert rel_max(sh9.radiance(cr, n), sh9.radiance(c, n @ rot)) < 1e-12
+
+
+def latlong_dirs(h: int) -> np.ndarray:
+    """(h, 2h, 3) texel-centre directions of a latlong map (README,
+    Conventions: phi = 2 pi (u - 1/2), theta = pi v from +y)."""
+    w = 2 * h
+    phi = 2 * math.pi * ((np.arange(w) + 0.5) / w - 0.5)
+    theta = math.pi * (np.arange(h) + 0.5) / h
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    return np.stack([np.sin(t) * np.sin(p), np.cos(t), np.sin(t) * np.cos(p)], axis=-1)
+
+
+def test_irradiance_map_of_any_order_and_the_reconstruction() -> None:
+    # irradiance_map of (N*N, 3) coefficients against the SciPy basis at
+    # the texel directions: E = sum A_l L_lm Y_lm, E/pi, and the
+    # reconstruction sum L_lm Y_lm. The map is float32 (rounding 6e-8 of
+    # each value): 1e-6 of the peak; measured 3.0e-8 and 4.5e-8.
+    img = box_down(sh9.load(PROBES / "latlong" / "grace_latlong_512x256.hdr"), 4)
+    c = sh9.project(img, "latlong", bands=6)
+    a = sh9.clamped_cosine_factors(6)
+    band = np.repeat(np.arange(6), 2 * np.arange(6) + 1)
+    ys = real_sh(6, latlong_dirs(8))
+    want = {
+        "irradiance": ys @ (c * a[band][:, None]),
+        "radiance": ys @ (c * a[band][:, None]) / math.pi,
+        "reconstruction": ys @ c,
+    }
+    for q, w in want.items():
+        got = sh9.irradiance_map(c, "latlong", 8, quantity=q)
+        assert got.shape == (8, 16, 3) and got.dtype == np.float32
+        assert rel_max(got.astype(np.float64), w) < 1e-6, q
+    # Nine coefficients: the reconstruction is sum L_lm Y_lm too (1e-6).
+    nine = c[:9]
+    got = sh9.irradiance_map(nine, "latlong", 8, quantity="reconstruction")
+    assert rel_max(got.astype(np.float64), real_sh(3, latlong_dirs(8)) @ nine) < 1e-6
 
 
 def test_bad_bands() -> None:

@@ -7,16 +7,20 @@
 //! the machine's load hits all of them alike. Layout tables (exact solid
 //! angles, built once per map) are outside the timing, as in a batch.
 //! The image content does not change the cost; a smooth synthetic map is
-//! used. Prints a Markdown table with min and median, `t(N)/t(9)`, `N^2/9`
-//! and their ratio (the bound: <= 1.5), and the load average
-//! before and after (from /proc/loadavg).
+//! used. Times are the **CPU time** of the process (the sum over its
+//! threads of the run time in `/proc/self/task/*/schedstat`, in ns): on a
+//! loaded machine a run's wall time mostly measures how long it waited for
+//! a core, its CPU time what it computed. Prints a Markdown table with
+//! min and median CPU time, `t(N)/t(9)` of the minima, `N^2/9` and their
+//! ratio (the bound: <= 1.5), and the load average before and
+//! after (from /proc/loadavg). Run it with `RAYON_NUM_THREADS=1`: the CPU
+//! time of two threads also counts their spinning while they wait.
 //!
 //! Run (release, BENCHMARKS.md section "Projection with N bands"):
 //! `nice -n 19 cargo run --release -p sh9 --example bands_bench [REPS]`
 
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
 use sh9::ImageView;
-use std::time::Instant;
 
 const BANDS: [usize; 4] = [4, 5, 9, 17];
 
@@ -24,6 +28,31 @@ fn loadavg() -> String {
     std::fs::read_to_string("/proc/loadavg")
         .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
         .unwrap_or_else(|_| "?".into())
+}
+
+/// CPU time of this process so far, in seconds: the sum of the first field
+/// (time on a CPU, ns) of every thread's schedstat.
+fn cpu_seconds() -> f64 {
+    let mut ns = 0u64;
+    if let Ok(dir) = std::fs::read_dir("/proc/self/task") {
+        for t in dir.flatten() {
+            if let Ok(s) = std::fs::read_to_string(t.path().join("schedstat")) {
+                ns += s
+                    .split_whitespace()
+                    .next()
+                    .and_then(|v| v.parse::<u64>().ok())
+                    .unwrap_or(0);
+            }
+        }
+    }
+    ns as f64 * 1e-9
+}
+
+/// CPU seconds of one call of `f`.
+fn timed(f: impl FnOnce()) -> f64 {
+    let t0 = cpu_seconds();
+    f();
+    cpu_seconds() - t0
 }
 
 fn image(l: &EnvLayout) -> Vec<f32> {
@@ -61,7 +90,7 @@ fn main() {
         loadavg()
     );
     println!();
-    println!("| map | N | t(9) min / median | t(N) min / median | t(N)/t(9) (min) | N^2/9 | ratio / (N^2/9) |");
+    println!("| map | N | CPU t(9) min / median | CPU t(N) min / median | t(N)/t(9) (min) | N^2/9 | ratio / (N^2/9) |");
     println!("|---|---|---|---|---|---|---|");
     for (kind, w, h) in maps {
         let l = EnvLayout::new(kind, w, h).expect("layout");
@@ -70,13 +99,13 @@ fn main() {
         let mut base = Vec::new();
         let mut t: Vec<Vec<f64>> = vec![Vec::new(); BANDS.len()];
         for _ in 0..reps {
-            let t0 = Instant::now();
-            std::hint::black_box(sh9::project(&img, &l).expect("nine"));
-            base.push(t0.elapsed().as_secs_f64());
+            base.push(timed(|| {
+                std::hint::black_box(sh9::project(&img, &l).expect("nine"));
+            }));
             for (k, &n) in BANDS.iter().enumerate() {
-                let t0 = Instant::now();
-                std::hint::black_box(sh9::sh::project(&img, &l, n).expect("bands"));
-                t[k].push(t0.elapsed().as_secs_f64());
+                t[k].push(timed(|| {
+                    std::hint::black_box(sh9::sh::project(&img, &l, n).expect("bands"));
+                }));
             }
         }
         let b_min = base.iter().copied().fold(f64::INFINITY, f64::min);

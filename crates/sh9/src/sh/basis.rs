@@ -22,7 +22,7 @@ use super::{index, legendre::tri_len};
 use std::f64::consts::PI;
 
 /// Directions [`Basis::accumulate`] takes at a time.
-pub const LANES: usize = 4;
+pub const LANES: usize = 8;
 
 /// Precomputed recurrence constants for `bands` bands.
 #[derive(Clone, Debug)]
