@@ -67,22 +67,17 @@ pub fn project(input: &crate::input::EnvInput, exposure: f64) -> Result<ShCoeffs
 /// (the nine-coefficient path, bit for bit); others by `sh9::sh::project`,
 /// checked as [`check_coeffs`] checks the nine, every band finite within
 /// 32-bit floats.
-pub fn project_bands(
-    input: &crate::input::EnvInput,
-    exposure: f64,
-    bands: usize,
-) -> Result<ShN> {
+pub fn project_bands(input: &crate::input::EnvInput, exposure: f64, bands: usize) -> Result<ShN> {
     if bands == 3 {
         return project(input, exposure).map(|c| ShN::from_nine(&c));
     }
     let c = sh9::sh::project(&input.view(), &input.layout, bands)
         .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
     check_coeffs(&input.name, &c.nine(), exposure)?;
-    if let Some(v) = c
-        .c
-        .iter()
-        .flatten()
-        .find(|v| !(v.is_finite() && v.abs() <= f64::from(f32::MAX)))
+    if let Some(v) =
+        c.c.iter()
+            .flatten()
+            .find(|v| !(v.is_finite() && v.abs() <= f64::from(f32::MAX)))
     {
         return Err(CliError::runtime(format!(
             "{}: a coefficient is {}, beyond 32-bit floats: the pixel sums overflow",

@@ -41,8 +41,11 @@ pub fn values(c: &ShN, layout: &EnvLayout, quantity: Quantity) -> Vec<[f64; 3]> 
 /// `quantity` in `layout`; zero where the layout holds no direction. Up
 /// to three bands: [`crate::irrmap::irradiance_image`] of the first nine.
 pub fn image(c: &ShN, layout: &EnvLayout, quantity: Quantity) -> Vec<f32> {
+    if c.bands() <= 3 {
+        return irrmap::irradiance_image(&c.nine(), layout, quantity);
+    }
     let mut out = vec![0.0f32; 3 * layout.width() * layout.height()];
-    image_into(c, layout, quantity, &mut out).expect("buffer sized for the layout");
+    fill(c, layout, quantity, &mut out);
     out
 }
 
@@ -67,8 +70,14 @@ pub fn image_into(
             height: h,
         });
     }
+    fill(c, layout, quantity, out);
+    Ok(())
+}
+
+/// Every texel of `out` (`3 * width * height` floats), four bands or more.
+fn fill(c: &ShN, layout: &EnvLayout, quantity: Quantity, out: &mut [f32]) {
     let q = quantity_coeffs(c, quantity);
-    for_rows(out, 3 * w, |y, row| {
+    for_rows(out, 3 * layout.width(), |y, row| {
         row.fill(0.0);
         let mut ev = Evaluator::new(q.bands());
         layout.for_each_in_row(y, &mut |x, d, _| {
@@ -78,5 +87,4 @@ pub fn image_into(
             }
         });
     });
-    Ok(())
 }

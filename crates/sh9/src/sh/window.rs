@@ -200,7 +200,9 @@ pub fn change(before: &ShN, after: &ShN) -> Change {
 pub struct AutoWindowN {
     /// The cutoff chosen; `None` when E(n) >= 0 already (no window applied).
     pub cutoff: Option<f64>,
+    /// The windowed coefficients (the input when no window was needed).
     pub coeffs: ShN,
+    /// How much the window changed E ([`change`]).
     pub change: Change,
     /// Whether the minimum of E that decided was exact (N <= 4).
     pub exact_min: bool,
