@@ -197,8 +197,9 @@ pub(crate) fn largest_passing_cutoff(ok: impl Fn(f64) -> bool) -> Option<f64> {
 }
 
 /// The mildest window of the family (largest cutoff) with E(n) >= 0 in
-/// every channel, by [`largest_passing_cutoff`] on the exact minimum of
-/// E ([`crate::ringing`]). Fails when even band 0 alone is negative (a
+/// every channel: a geometric scan of the cutoff down from 64 bands, then
+/// bisection (`largest_passing_cutoff`), on the exact minimum of E
+/// ([`crate::ringing`]). Fails when even band 0 alone is negative (a
 /// negative mean radiance).
 ///
 /// # Errors
