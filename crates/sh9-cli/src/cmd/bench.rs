@@ -16,8 +16,9 @@ const EXAMPLES: &str = "Examples:
   sh9 bench                                  # in-memory maps, 1 and 2 threads
   sh9 bench --files ../shared/probes/polyhaven/*.hdr  # also end to end per file
   sh9 bench --repeats 21 --threads 1,2,4
-  sh9 bench --files in.hdr --resample big.hdr --size 16384x8192  # make an input
-  sh9 bench --stream --files big.hdr       # streamed load: decode vs decode + project";
+  # make a 16k input, then time decoding alone against decoding + projecting
+  sh9 bench --files in.hdr --resample big.hdr --size 16384x8192
+  sh9 bench --stream --files big.hdr";
 
 #[derive(Args, Debug)]
 #[command(before_help = EXAMPLES)]
