@@ -5,9 +5,16 @@
 # GLSL ES 3.00 against its grammar, and as ES 3.10 to SPIR-V. The WGSL
 # export is validated by naga in crates/sh9-export's tests. Needs
 # glslang-tools and spirv-tools (scripts/setup.d/10-apt.sh).
+#
+# First: the viewer's WebGL2 GLSL (web/src/gpu/glsl.gen.ts) and uniform
+# layout (uniforms.gen.json), generated from the WGSL by naga, are current
+# with the WGSL (crates/sh9-shadergen --check; `cargo run -p sh9-shadergen`
+# regenerates them).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+. "$HOME/.cargo/env" 2>/dev/null || true
 repo="$PWD"
+cargo run -q -p sh9-shadergen -- --check
 for tool in glslangValidator spirv-val; do
   if ! command -v "$tool" >/dev/null 2>&1; then
     echo "15-shaders: $tool not found; run scripts/setup.sh (setup.d/10-apt.sh installs glslang-tools and spirv-tools)" >&2

@@ -35,15 +35,11 @@ fn texel(x: i32, y: i32, size: vec2<i32>) -> vec3<f32> {
     return textureLoad(env, vec2<i32>(xw, yc), 0).rgb;
 }
 
-@compute @workgroup_size(8, 8)
-fn cs_background(@builtin(global_invocation_id) id: vec3<u32>) {
-    let w = u32(p.view.x);
-    let h = u32(p.view.y);
-    if (id.x >= w || id.y >= h) {
-        return;
-    }
-    let nx = 2.0 * (f32(id.x) + 0.5) / p.view.x - 1.0;
-    let ny = 1.0 - 2.0 * (f32(id.y) + 0.5) / p.view.y;
+// The environment's linear radiance through the pixel whose centre is
+// `pixel` (in pixels from the top-left corner of the target).
+fn env_radiance(pixel: vec2<f32>) -> vec3<f32> {
+    let nx = 2.0 * pixel.x / p.view.x - 1.0;
+    let ny = 1.0 - 2.0 * pixel.y / p.view.y;
     let t = p.view.z;
     let d = normalize(p.forward.xyz + p.right.xyz * (nx * t * p.view.w) + p.up.xyz * (ny * t));
     let l = normalize(vec3<f32>(dot(p.rt0.xyz, d), dot(p.rt1.xyz, d), dot(p.rt2.xyz, d)));
@@ -58,5 +54,26 @@ fn cs_background(@builtin(global_invocation_id) id: vec3<u32>) {
     let ty = fy - floor(fy);
     let top = mix(texel(ix, iy, size), texel(ix + 1, iy, size), tx);
     let bot = mix(texel(ix, iy + 1, size), texel(ix + 1, iy + 1, size), tx);
-    textureStore(out_tex, vec2<i32>(i32(id.x), i32(id.y)), vec4<f32>(mix(top, bot, ty), 1.0));
+    return mix(top, bot, ty);
+}
+
+// WebGPU: one invocation per pixel, into `out_tex`.
+@compute @workgroup_size(8, 8)
+fn cs_background(@builtin(global_invocation_id) id: vec3<u32>) {
+    let w = u32(p.view.x);
+    let h = u32(p.view.y);
+    if (id.x >= w || id.y >= h) {
+        return;
+    }
+    let pixel = vec2<f32>(f32(id.x) + 0.5, f32(id.y) + 0.5);
+    textureStore(out_tex, vec2<i32>(i32(id.x), i32(id.y)), vec4<f32>(env_radiance(pixel), 1.0));
+}
+
+// WebGL2 (no compute shaders): the same lookup as a fragment shader, drawn
+// with sh9.wgsl's vs_background into an rgba32float target the size of the
+// canvas, which fs_background then reads as its background_tex. A
+// fragment's position is its pixel centre, as `pixel` above.
+@fragment
+fn fs_env(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    return vec4<f32>(env_radiance(pos.xy), 1.0);
 }

@@ -1,10 +1,25 @@
-// WebGL2 fallback renderer: the same scene, uniforms and output encoding as
-// the WebGPU path, with the shaders of glsl.ts.
+// WebGL2 fallback renderer: the same scene, uniform buffers and output
+// encoding as the WebGPU path, drawn by GLSL that naga generated from the
+// same WGSL (glsl.gen.ts; crates/sh9-shadergen writes it). Nothing here
+// spells a shader name: the uniform blocks and samplers are bound by the
+// WGSL @binding the generated file records next to naga's name (uniform
+// buffer binding point = texture unit = that binding number).
+//
+// naga's ADJUST_COORDINATE_SPACE output flips clip-space y (as wgpu's GL
+// back end does), so the frame is drawn into an offscreen framebuffer whose
+// row 0 is the image's top row, as in WebGPU: gl_FragCoord then counts rows
+// from the top like WGSL's @builtin(position), and the flipped winding is
+// undone by frontFace(CW). The canvas gets the frame through a y-flipping
+// blit; capture reads the framebuffer as it is.
+//
+// The background takes WebGPU's two steps: background.wgsl's lookup (here
+// its fragment entry fs_env, WebGL2 having no compute) into an RGBA32F
+// texture the size of the canvas, then sh9.wgsl's fs_background.
 
 import { type Mesh } from '../mesh/types';
-import { normalMatrix, toColumns, transpose3 } from '../math/mat';
-import { BACKGROUND_FS, BACKGROUND_VS, SURFACE_FS, SURFACE_VS } from './glsl';
-import { FLAG_MIRRORED, FLAG_SRGB_IN_SHADER, type Frame, type Renderer, rayBasis } from './types';
+import { BACKGROUND, ENV_LOOKUP, type GlslProgram, SURFACE } from './glsl.gen';
+import { FLAG_SRGB_IN_SHADER, type Frame, type Renderer } from './types';
+import { PARAMS_BYTES, UNIFORM_BYTES, packParams, packUniforms, surfaceFlags } from './uniforms';
 
 interface GlPart {
   vao: WebGLVertexArrayObject;
@@ -14,17 +29,49 @@ interface GlPart {
   baseColor: number[];
 }
 
-function compile(gl: WebGL2RenderingContext, vs: string, fs: string, label: string): WebGLProgram {
+/** The offscreen targets of one canvas size. */
+interface Targets {
+  width: number;
+  height: number;
+  /** The frame: RGBA8 colour and a 24-bit depth buffer. */
+  frame: WebGLFramebuffer;
+  /** background_tex (RGBA32F, linear radiance per pixel) and its framebuffer. */
+  bgTex: WebGLTexture;
+  bg: WebGLFramebuffer;
+  renderbuffers: WebGLRenderbuffer[];
+}
+
+/** WGSL bindings of sh9.wgsl's and background.wgsl's resources. */
+const BIND_UNIFORMS = 0;
+const BIND_BASE_COLOR = 1;
+const BIND_ENV = 1;
+const BIND_BACKGROUND = 3;
+
+function compile(gl: WebGL2RenderingContext, p: GlslProgram): WebGLProgram {
   const prog = gl.createProgram()!;
-  for (const [type, src] of [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]] as const) {
+  for (const [type, src] of [[gl.VERTEX_SHADER, p.vertex], [gl.FRAGMENT_SHADER, p.fragment]] as const) {
     const s = gl.createShader(type)!;
     gl.shaderSource(s, src);
     gl.compileShader(s);
-    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error(`WebGL2 ${label} shader: ${gl.getShaderInfoLog(s)}`);
+    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error(`WebGL2 shader (${p.entryPoints}): ${gl.getShaderInfoLog(s)}`);
     gl.attachShader(prog, s);
   }
   gl.linkProgram(prog);
-  if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) throw new Error(`WebGL2 ${label} program: ${gl.getProgramInfoLog(prog)}`);
+  if (!gl.getProgramParameter(prog, gl.LINK_STATUS)) throw new Error(`WebGL2 program (${p.entryPoints}): ${gl.getProgramInfoLog(prog)}`);
+  // Bind by WGSL binding: block -> uniform buffer binding point, sampler ->
+  // texture unit, each the binding number.
+  gl.useProgram(prog);
+  for (const b of p.blocks) {
+    const index = gl.getUniformBlockIndex(prog, b.name);
+    if (index === gl.INVALID_INDEX) throw new Error(`WebGL2 program (${p.entryPoints}): no uniform block ${b.name}`);
+    gl.uniformBlockBinding(prog, index, b.binding);
+  }
+  for (const s of p.samplers) {
+    const loc = gl.getUniformLocation(prog, s.name);
+    if (loc === null) throw new Error(`WebGL2 program (${p.entryPoints}): no sampler ${s.name}`);
+    gl.uniform1i(loc, s.binding);
+  }
+  gl.useProgram(null);
   return prog;
 }
 
@@ -33,32 +80,58 @@ export class WebGl2Renderer implements Renderer {
   description = '';
   private gl: WebGL2RenderingContext;
   private surface: WebGLProgram;
-  private background: WebGLProgram;
+  private bgDraw: WebGLProgram;
+  private envLookup: WebGLProgram;
   private env: WebGLTexture;
   private white: WebGLTexture;
   private parts: GlPart[] = [];
   private emptyVao: WebGLVertexArrayObject;
-  private loc = new Map<string, WebGLUniformLocation | null>();
+  private surfaceUbo: WebGLBuffer;
+  private bgUbo: WebGLBuffer;
+  private paramsUbo: WebGLBuffer;
+  private targets: Targets | null = null;
 
   constructor(private canvas: HTMLCanvasElement) {
     // preserveDrawingBuffer: screenshots and toDataURL see the last frame.
     const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true, alpha: false });
     if (!gl) throw new Error('this browser has neither WebGPU nor WebGL2');
+    // background_tex is an RGBA32F render target.
+    if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('WebGL2 without EXT_color_buffer_float (needed to draw the background)');
     this.gl = gl;
     const dbg = gl.getExtension('WEBGL_debug_renderer_info');
     this.description = String(dbg ? gl.getParameter(dbg.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
-    this.surface = compile(gl, SURFACE_VS, SURFACE_FS, 'surface');
-    this.background = compile(gl, BACKGROUND_VS, BACKGROUND_FS, 'background');
+    this.surface = compile(gl, SURFACE);
+    this.bgDraw = compile(gl, BACKGROUND);
+    this.envLookup = compile(gl, ENV_LOOKUP);
+    this.surfaceUbo = this.ubo(UNIFORM_BYTES);
+    this.bgUbo = this.ubo(UNIFORM_BYTES);
+    this.paramsUbo = this.ubo(PARAMS_BYTES);
     this.env = gl.createTexture()!;
     this.white = this.rgba8(new Uint8Array([255, 255, 255, 255]), 1, 1);
     this.emptyVao = gl.createVertexArray()!;
     this.setEnvironment(new Float32Array([0, 0, 0, 1]), 1, 1);
   }
 
-  private u(prog: WebGLProgram, name: string): WebGLUniformLocation | null {
-    const key = `${prog === this.surface ? 's' : 'b'}:${name}`;
-    if (!this.loc.has(key)) this.loc.set(key, this.gl.getUniformLocation(prog, name));
-    return this.loc.get(key)!;
+  private ubo(bytes: number): WebGLBuffer {
+    const gl = this.gl;
+    const b = gl.createBuffer()!;
+    gl.bindBuffer(gl.UNIFORM_BUFFER, b);
+    gl.bufferData(gl.UNIFORM_BUFFER, bytes, gl.DYNAMIC_DRAW);
+    gl.bindBuffer(gl.UNIFORM_BUFFER, null);
+    return b;
+  }
+
+  private upload(ubo: WebGLBuffer, data: ArrayBuffer | Float32Array): void {
+    const gl = this.gl;
+    gl.bindBuffer(gl.UNIFORM_BUFFER, ubo);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, data);
+    gl.bindBufferBase(gl.UNIFORM_BUFFER, BIND_UNIFORMS, ubo);
+  }
+
+  private bindTexture(binding: number, tex: WebGLTexture | null): void {
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + binding);
+    gl.bindTexture(gl.TEXTURE_2D, tex);
   }
 
   private rgba8(data: Uint8Array | ImageBitmap, w: number, h: number): WebGLTexture {
@@ -75,15 +148,18 @@ export class WebGl2Renderer implements Renderer {
     return t;
   }
 
-  setEnvironment(rgba: Float32Array, width: number, height: number): void {
+  /** An RGBA32F texture read with texelFetch (no filtering). */
+  private float32(tex: WebGLTexture, w: number, h: number, data: Float32Array | null): void {
     const gl = this.gl;
-    gl.bindTexture(gl.TEXTURE_2D, this.env);
+    gl.bindTexture(gl.TEXTURE_2D, tex);
     gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, rgba);
-    // Read with texelFetch and filtered in the shader (RGBA32F is not
-    // filterable without an extension).
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, w, h, 0, gl.RGBA, gl.FLOAT, data);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  }
+
+  setEnvironment(rgba: Float32Array, width: number, height: number): void {
+    this.float32(this.env, width, height, rgba);
   }
 
   setMesh(mesh: Mesh): void {
@@ -97,6 +173,7 @@ export class WebGl2Renderer implements Renderer {
       const vao = gl.createVertexArray()!;
       gl.bindVertexArray(vao);
       const buffers: WebGLBuffer[] = [];
+      // sh9.wgsl VsIn: @location(0) position, (1) normal, (2) uv.
       ([[p.positions, 3], [p.normals, 3], [p.uvs, 2]] as const).forEach(([data, comps], loc) => {
         const b = gl.createBuffer()!;
         gl.bindBuffer(gl.ARRAY_BUFFER, b);
@@ -115,78 +192,125 @@ export class WebGl2Renderer implements Renderer {
     });
   }
 
-  private common(prog: WebGLProgram, f: Frame, flags: number): void {
+  private framebuffer(attach: (gl: WebGL2RenderingContext) => void, label: string): WebGLFramebuffer {
     const gl = this.gl;
-    gl.uniform1f(this.u(prog, 'u_exposure'), f.exposure);
-    gl.uniform1i(this.u(prog, 'u_tonemap'), f.tonemap);
-    gl.uniform1i(this.u(prog, 'u_flags'), flags);
+    const fb = gl.createFramebuffer()!;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    attach(gl);
+    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+    if (status !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`WebGL2 ${label} framebuffer incomplete (0x${status.toString(16)})`);
+    return fb;
   }
 
-  render(f: Frame): void {
+  private renderbuffer(format: number, w: number, h: number): WebGLRenderbuffer {
+    const gl = this.gl;
+    const rb = gl.createRenderbuffer()!;
+    gl.bindRenderbuffer(gl.RENDERBUFFER, rb);
+    gl.renderbufferStorage(gl.RENDERBUFFER, format, w, h);
+    return rb;
+  }
+
+  private ensureTargets(w: number, h: number): Targets {
+    const t = this.targets;
+    if (t && t.width === w && t.height === h) return t;
+    const gl = this.gl;
+    if (t) {
+      gl.deleteFramebuffer(t.frame);
+      gl.deleteFramebuffer(t.bg);
+      gl.deleteTexture(t.bgTex);
+      t.renderbuffers.forEach((r) => gl.deleteRenderbuffer(r));
+    }
+    const color = this.renderbuffer(gl.RGBA8, w, h);
+    const depth = this.renderbuffer(gl.DEPTH_COMPONENT24, w, h);
+    const frame = this.framebuffer((g) => {
+      g.framebufferRenderbuffer(g.FRAMEBUFFER, g.COLOR_ATTACHMENT0, g.RENDERBUFFER, color);
+      g.framebufferRenderbuffer(g.FRAMEBUFFER, g.DEPTH_ATTACHMENT, g.RENDERBUFFER, depth);
+    }, 'frame');
+    const bgTex = gl.createTexture()!;
+    this.float32(bgTex, w, h, null);
+    const bg = this.framebuffer((g) => g.framebufferTexture2D(g.FRAMEBUFFER, g.COLOR_ATTACHMENT0, g.TEXTURE_2D, bgTex, 0), 'background');
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    this.targets = { width: w, height: h, frame, bgTex, bg, renderbuffers: [color, depth] };
+    return this.targets;
+  }
+
+  /** The environment through every pixel into background_tex, then drawn. */
+  private drawBackground(f: Frame, t: Targets): void {
+    const gl = this.gl;
+    gl.disable(gl.DEPTH_TEST);
+    gl.bindVertexArray(this.emptyVao);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.bg);
+    gl.useProgram(this.envLookup);
+    this.upload(this.paramsUbo, packParams(f));
+    this.bindTexture(BIND_ENV, this.env);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.frame);
+    gl.useProgram(this.bgDraw);
+    this.upload(this.bgUbo, packUniforms(f, [1, 1, 1, 1], FLAG_SRGB_IN_SHADER));
+    this.bindTexture(BIND_BACKGROUND, t.bgTex);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    // Unbound again: the same texture is the background pass's target.
+    this.bindTexture(BIND_BACKGROUND, null);
+  }
+
+  /** Draws `f` into the offscreen frame (row 0 at the top). */
+  private draw(f: Frame): Targets {
     const gl = this.gl;
     const { width: w, height: h } = f;
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
-    }
+    const t = this.ensureTargets(w, h);
     gl.viewport(0, 0, w, h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.frame);
     const clear = f.clear.map((c) => Math.min(Math.max(c, 0), 1));
     gl.clearColor(clear[0], clear[1], clear[2], 1);
     gl.clearDepth(1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.disable(gl.CULL_FACE);
-    if (f.showBackground) {
-      gl.disable(gl.DEPTH_TEST);
-      gl.useProgram(this.background);
-      this.common(this.background, f, FLAG_SRGB_IN_SHADER);
-      const rb = rayBasis(f.camera);
-      gl.uniform3fv(this.u(this.background, 'u_right'), rb.right);
-      gl.uniform3fv(this.u(this.background, 'u_up'), rb.up);
-      gl.uniform3fv(this.u(this.background, 'u_forward'), rb.forward);
-      // uniformMatrix3fv reads columns; R^T's columns are R's rows.
-      const rt = transpose3(f.envRotation);
-      gl.uniformMatrix3fv(this.u(this.background, 'u_rt'), false, [0, 1, 2].flatMap((c) => [rt[0][c], rt[1][c], rt[2][c]]));
-      gl.uniform4f(this.u(this.background, 'u_view'), w, h, rb.tanHalf, f.camera.aspect);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.bindTexture(gl.TEXTURE_2D, this.env);
-      gl.uniform1i(this.u(this.background, 'u_env'), 0);
-      gl.bindVertexArray(this.emptyVao);
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
-    }
+    if (f.showBackground) this.drawBackground(f, t);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.frame);
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LESS);
+    // WebGPU's front face is counter-clockwise; the y flip reverses it.
+    gl.frontFace(gl.CW);
     gl.useProgram(this.surface);
-    const det = f.model[0][0] * (f.model[1][1] * f.model[2][2] - f.model[1][2] * f.model[2][1]) - f.model[0][1] * (f.model[1][0] * f.model[2][2] - f.model[1][2] * f.model[2][0]) + f.model[0][2] * (f.model[1][0] * f.model[2][1] - f.model[1][1] * f.model[2][0]);
-    this.common(this.surface, f, FLAG_SRGB_IN_SHADER | (det < 0 ? FLAG_MIRRORED : 0));
-    gl.uniformMatrix4fv(this.u(this.surface, 'u_view_proj'), false, toColumns(f.viewProj));
-    gl.uniformMatrix4fv(this.u(this.surface, 'u_model'), false, toColumns(f.model));
-    gl.uniformMatrix4fv(this.u(this.surface, 'u_normal_matrix'), false, toColumns(normalMatrix(f.model)));
-    // Symmetric matrices: the row-major numbers are also the columns.
-    gl.uniformMatrix4fv(this.u(this.surface, 'u_irr'), false, Float32Array.from(f.irradiance));
-    gl.uniform1i(this.u(this.surface, 'u_base_color_tex'), 0);
+    const flags = surfaceFlags(f);
     for (const p of this.parts) {
-      gl.uniform4fv(this.u(this.surface, 'u_base_color'), p.baseColor);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.bindTexture(gl.TEXTURE_2D, p.tex);
+      this.upload(this.surfaceUbo, packUniforms(f, p.baseColor, flags));
+      this.bindTexture(BIND_BASE_COLOR, p.tex);
       gl.bindVertexArray(p.vao);
       gl.drawElements(gl.TRIANGLES, p.count, gl.UNSIGNED_INT, 0);
     }
     gl.bindVertexArray(null);
+    return t;
+  }
+
+  render(f: Frame): void {
+    const { width: w, height: h } = f;
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+    const t = this.draw(f);
+    const gl = this.gl;
+    // The frame holds row 0 at the top; the canvas's row 0 is its bottom.
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, t.frame);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    gl.blitFramebuffer(0, 0, w, h, 0, h, w, 0, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 
   /** Drawing is synchronous. */
   async idle(): Promise<void> {}
 
-  /** Renders `f` and reads the drawing buffer back: RGBA8, row 0 at the top. */
+  /** Renders `f` (also onto the canvas) and reads the frame back: RGBA8,
+   *  row 0 at the top, as the offscreen frame holds it. */
   async capture(f: Frame): Promise<{ width: number; height: number; data: Uint8Array }> {
     this.render(f);
     const gl = this.gl;
     const { width: w, height: h } = f;
-    const raw = new Uint8Array(4 * w * h);
-    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, raw);
-    // GL rows start at the bottom.
-    const data = new Uint8Array(raw.length);
-    for (let y = 0; y < h; y++) data.set(raw.subarray(4 * w * (h - 1 - y), 4 * w * (h - y)), 4 * w * y);
+    const data = new Uint8Array(4 * w * h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.targets!.frame);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, data);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     return { width: w, height: h, data };
   }
 }

@@ -8,37 +8,8 @@
 import sh9Wgsl from '../../../crates/sh9-render/src/shaders/sh9.wgsl?raw';
 import backgroundWgsl from './background.wgsl?raw';
 import { type Mesh } from '../mesh/types';
-import { normalMatrix, toColumns, transpose3 } from '../math/mat';
-import { FLAG_MIRRORED, FLAG_SRGB_IN_SHADER, type Frame, type Renderer, rayBasis } from './types';
-
-/** Byte size of sh9.wgsl's Uniforms (see the table in its header). */
-export const UNIFORM_BYTES = 416;
-
-/** Packs sh9.wgsl's Uniforms: matrices as columns at 0/64/128, the three
- *  irradiance matrices at 192/256/320, base_color at 384, exposure (f32)
- *  at 400, tonemap (u32) at 404, flags (u32) at 408. */
-export function packUniforms(f: Frame, baseColor: readonly number[], flags: number): ArrayBuffer {
-  const buf = new ArrayBuffer(UNIFORM_BYTES);
-  const fl = new Float32Array(buf);
-  const u32 = new Uint32Array(buf);
-  fl.set(toColumns(f.viewProj), 0);
-  fl.set(toColumns(f.model), 16);
-  fl.set(toColumns(normalMatrix(f.model)), 32);
-  for (let ch = 0; ch < 3; ch++) {
-    // Row-major from sh9::matrices; symmetric, so rows = columns.
-    for (let i = 0; i < 16; i++) fl[48 + 16 * ch + i] = f.irradiance[16 * ch + i];
-  }
-  fl.set(baseColor.slice(0, 4), 96);
-  fl[100] = f.exposure;
-  u32[101] = f.tonemap;
-  u32[102] = flags;
-  u32[103] = 0;
-  return buf;
-}
-
-function det3(m: number[][]): number {
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-}
+import { FLAG_SRGB_IN_SHADER, type Frame, type Renderer } from './types';
+import { PARAMS_BYTES, UNIFORM_BYTES, packParams, packUniforms, surfaceFlags } from './uniforms';
 
 interface GpuPart {
   pos: GPUBuffer;
@@ -144,7 +115,7 @@ export class WebGpuRenderer implements Renderer {
     this.sampler = d.createSampler({ magFilter: 'linear', minFilter: 'linear', addressModeU: 'repeat', addressModeV: 'repeat' });
     this.white = this.rgba8Texture(new Uint8Array([255, 255, 255, 255]), 1, 1);
     this.bgUniforms = d.createBuffer({ size: UNIFORM_BYTES, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
-    this.bgParams = d.createBuffer({ size: 7 * 16, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.bgParams = d.createBuffer({ size: PARAMS_BYTES, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     // A 1x1 black environment until a map arrives.
     this.setEnvironment(new Float32Array([0, 0, 0, 1]), 1, 1);
   }
@@ -289,16 +260,10 @@ export class WebGpuRenderer implements Renderer {
     }
     this.ensureTargets(w, h);
     const d = this.device;
-    const mirrored = det3(f.model) < 0 ? FLAG_MIRRORED : 0;
-    for (const p of this.parts) d.queue.writeBuffer(p.uniforms, 0, packUniforms(f, p.baseColor, FLAG_SRGB_IN_SHADER | mirrored));
+    const flags = surfaceFlags(f);
+    for (const p of this.parts) d.queue.writeBuffer(p.uniforms, 0, packUniforms(f, p.baseColor, flags));
     d.queue.writeBuffer(this.bgUniforms, 0, packUniforms(f, [1, 1, 1, 1], FLAG_SRGB_IN_SHADER));
-    const rb = rayBasis(f.camera);
-    const rt = transpose3(f.envRotation);
-    const params = new Float32Array(28);
-    params.set([...rb.right, 0, ...rb.up, 0, ...rb.forward, 0], 0);
-    params.set([...rt[0], 0, ...rt[1], 0, ...rt[2], 0], 12);
-    params.set([w, h, rb.tanHalf, f.camera.aspect], 24);
-    d.queue.writeBuffer(this.bgParams, 0, params);
+    d.queue.writeBuffer(this.bgParams, 0, packParams(f));
 
     const enc = d.createCommandEncoder();
     if (f.showBackground) {
