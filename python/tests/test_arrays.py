@@ -107,7 +107,9 @@ def test_frames_and_exposure() -> None:
         with pytest.raises(ValueError, match="exposure must be a positive number"):
             sh9.project(img, exposure=bad)
     # Exposure is applied to the pixels (as the CLI does): linear in them.
-    np.testing.assert_allclose(sh9.project(img, exposure=2.0), 2 * sh9.project(img), rtol=1e-12)
+    # A factor of 2 is exact in float32 and float64 and commutes with every
+    # rounding of the (fixed-order) sum, so the results are equal bit for bit.
+    np.testing.assert_array_equal(sh9.project(img, exposure=2.0), 2 * sh9.project(img))
 
 
 def test_nan_policy() -> None:

@@ -10,13 +10,10 @@ import pytest
 
 import sh9
 
-# Same tolerance and reason as test_parity.py: only the order of the
-# parallel float64 reduction differs between a batch and a single call.
-REL = 1e-11
-
-
+# Equality, as in test_parity.py: a batch and a single call run the same core
+# projection, which is bit-identical on any thread count.
 def close(a: np.ndarray, b: np.ndarray) -> bool:
-    return bool(np.abs(a - b).max() <= REL * np.abs(b).max())
+    return bool(np.array_equal(a, b))
 
 
 def test_bad_files_in_the_middle(probes: List[Path], bad_files: dict) -> None:

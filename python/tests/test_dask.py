@@ -16,8 +16,6 @@ import sh9.dask
 
 from distributed import Client, LocalCluster
 
-# Same reason as test_parity.py: only the parallel reduction order differs.
-REL = 1e-11
 
 
 @pytest.fixture(scope="module")
@@ -38,16 +36,27 @@ def client() -> Iterator[Client]:
 
 
 def test_map_project_file(client: Client, probes: List[Path]) -> None:
+    def where(path: str) -> tuple:
+        # Defined here so that cloudpickle ships it by value; get_worker
+        # raises outside a worker.
+        from distributed import get_worker
+
+        return sh9.project_file(path), get_worker().address
+
+    client.wait_for_workers(2)
     paths = [str(p) for p in probes]
-    futures = client.map(sh9.project_file, paths)
+    futures = client.map(where, paths, pure=False)
     remote = client.gather(futures)
-    # The tasks ran in the worker processes, not here.
-    workers = client.run(lambda: __import__("os").getpid())
+    # Every task ran on a worker (get_worker raises outside one), and the
+    # tasks spread over both workers of the cluster.
+    workers = set(client.scheduler_info()["workers"])
     assert len(workers) == 2
-    for p, c in zip(paths, remote):
-        local = sh9.project_file(p)
+    ran_on = {w for _, w in remote}
+    assert ran_on == workers, (ran_on, workers)
+    # Bit-identical to the local projection (as in test_parity.py).
+    for p, (c, _) in zip(paths, remote):
         assert c.shape == (9, 3)
-        assert np.abs(c - local).max() <= REL * np.abs(local).max(), p
+        np.testing.assert_array_equal(c, sh9.project_file(p), err_msg=p)
 
 
 def test_chunked_helper_keeps_order_and_errors(client: Client, probes: List[Path], tmp_path: Path) -> None:
@@ -59,7 +68,7 @@ def test_chunked_helper_keeps_order_and_errors(client: Client, probes: List[Path
     for r, l in zip(remote, local):
         assert r.ok == l.ok and r.error == l.error and r.layout == l.layout
         if r.ok:
-            assert np.abs(r.coeffs - l.coeffs).max() <= REL * np.abs(l.coeffs).max()
+            np.testing.assert_array_equal(r.coeffs, l.coeffs)
     assert remote[5].error_type == "FileNotFoundError"
     with pytest.raises(ValueError, match="chunk_size"):
         sh9.dask.project_files(client, paths, chunk_size=0)

@@ -2,14 +2,13 @@
 `sh9 coeffs --json f` on every real probe (and the faces directory), and the
 batch gives those of `sh9 coeffs --jsonl`.
 
-Tolerance: both run the same core calls on the same decoded pixels; the only
-freedom is the order in which rayon's parallel reduction adds the per-row
-float64 partial sums, which follows the work stealing of the moment (the
-core's own CLI differs from itself in the last bits between a single call
-and a batch). Reordering a sum of at most a few thousand row sums changes it
-by a few ulps of the largest magnitudes involved; 1e-11 of the largest
-coefficient is that with a wide margin, and any real difference (another
-loader, float32 accumulation, another layout) is 1e-7 or more.
+No tolerance: both run the same core calls on the same decoded pixels, and
+the projection is bit-identical on any thread count (rows reduced in a fixed
+order; crates/sh9/tests/projection.rs::
+projection_is_bit_identical_on_any_thread_count), while the CLI prints
+shortest round-trip decimals, which parse back to the same float64. So the
+numbers are equal, bit for bit; any difference at all means another code
+path (loader, accumulation, layout, frame conversion).
 """
 
 from __future__ import annotations
@@ -25,8 +24,6 @@ import pytest
 import sh9
 from conftest import probe_inputs
 
-REL = 1e-11
-
 
 def cli_json(cli: str, *args: str) -> dict:
     out = subprocess.run([cli, "coeffs", "--json", *args], capture_output=True, text=True)
@@ -34,11 +31,10 @@ def cli_json(cli: str, *args: str) -> dict:
     return json.loads(out.stdout)
 
 
-def assert_close(got: np.ndarray, want: np.ndarray) -> None:
+def assert_equal(got: np.ndarray, want: np.ndarray) -> None:
     want = np.asarray(want, dtype=np.float64)
     assert got.shape == want.shape == (9, 3)
-    tol = REL * np.abs(want).max()
-    assert np.abs(got - want).max() <= tol, (got, want)
+    np.testing.assert_array_equal(got, want)
 
 
 @pytest.mark.parametrize("path", probe_inputs(), ids=lambda p: p.name)
@@ -46,8 +42,8 @@ def test_project_file_matches_cli(cli: str, path: Path) -> None:
     doc = cli_json(cli, str(path))
     got = sh9.project_file(path)
     assert got.dtype == np.float64
-    assert_close(got, doc["coefficients"])
-    np.testing.assert_allclose(sh9.matrices(got), doc["irradiance_matrices"], rtol=0, atol=REL * 10 * np.abs(got).max())
+    assert_equal(got, doc["coefficients"])
+    np.testing.assert_array_equal(sh9.matrices(got), doc["irradiance_matrices"])
     [r] = sh9.project_files([path])
     assert r.ok and r.layout == doc["layout"]
     assert (r.width, r.height) == (doc["width"], doc["height"])
@@ -57,7 +53,7 @@ def test_project_file_matches_cli(cli: str, path: Path) -> None:
 @pytest.mark.parametrize("path", probe_inputs(), ids=lambda p: p.name)
 def test_array_path_matches_file_path(path: Path) -> None:
     # project(load(f)) is project_file(f): same pixels, same core call.
-    assert_close(sh9.project(sh9.load(path)), sh9.project_file(path))
+    assert_equal(sh9.project(sh9.load(path)), sh9.project_file(path))
 
 
 @pytest.mark.parametrize(
@@ -72,8 +68,8 @@ def test_array_path_matches_file_path(path: Path) -> None:
 def test_options_match_cli(cli: str, probes: List[Path], name: str, args: List[str], kwargs: dict) -> None:
     path = next(p for p in probes if p.as_posix().endswith(name))
     doc = cli_json(cli, *args, str(path))
-    assert_close(sh9.project_file(path, **kwargs), doc["coefficients"])
-    assert_close(sh9.project(sh9.load(path), **kwargs), doc["coefficients"])
+    assert_equal(sh9.project_file(path, **kwargs), doc["coefficients"])
+    assert_equal(sh9.project(sh9.load(path), **kwargs), doc["coefficients"])
 
 
 def test_batch_matches_cli_jsonl(cli: str, probes: List[Path]) -> None:
@@ -87,7 +83,7 @@ def test_batch_matches_cli_jsonl(cli: str, probes: List[Path]) -> None:
     assert [r.path for r in results] == paths
     for r, d in zip(results, docs):
         assert r.ok, r.error
-        assert_close(r.coeffs, d["coefficients"])
+        assert_equal(r.coeffs, d["coefficients"])
         assert r.layout == d["layout"]
 
 
