@@ -43,11 +43,7 @@ pub struct EnvInput {
 
 impl EnvInput {
     pub fn view(&self) -> ImageView<'_> {
-        ImageView {
-            width: self.image.width,
-            height: self.image.height,
-            data: &self.image.data,
-        }
+        self.image.view()
     }
 }
 

@@ -84,7 +84,7 @@ export class App {
     const w = Math.max(1, Math.round(c.clientWidth * dpr));
     const h = Math.max(1, Math.round(c.clientHeight * dpr));
     const mesh = this.meshes[this.object]!;
-    const cam = resolve(this.orbit, mesh.center, mesh.radius, w, h);
+    const cam = resolve(this.orbit, mesh.box, w, h);
     return {
       width: w,
       height: h,

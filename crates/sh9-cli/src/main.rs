@@ -6,7 +6,6 @@ mod batch;
 mod cmd;
 mod coeffs_input;
 mod error;
-mod figure;
 mod input;
 mod num;
 mod output;

@@ -2,28 +2,15 @@
 //! plus a `bands` field; other N carry N^2 rows whose first nine are the
 //! nine; engine formats refuse N > 3.
 
-use assert_cmd::Command;
 use serde_json::Value;
-use std::path::PathBuf;
 
 fn probe() -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/probes/latlong/grace_latlong_512x256.hdr")
-        .display()
-        .to_string()
+    sh9_testkit::probe_str("latlong/grace_latlong_512x256.hdr")
 }
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let o = Command::cargo_bin("sh9")
-        .unwrap()
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
+    let o = sh9_testkit::cli::run(args);
+    (o.code, o.stdout, o.stderr)
 }
 
 fn json(args: &[&str]) -> Value {

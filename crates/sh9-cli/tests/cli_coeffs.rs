@@ -1,17 +1,9 @@
 //! `sh9 coeffs` end to end: happy paths and one test per bad-input case.
 
-use assert_cmd::Command;
-use std::path::{Path, PathBuf};
-
-fn sh9() -> Command {
-    Command::cargo_bin("sh9").unwrap()
-}
-
-fn probe(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/probes")
-        .join(rel)
-}
+use sh9_testkit::cli::run;
+use sh9_testkit::cli::Out;
+use sh9_testkit::probe;
+use std::path::Path;
 
 /// A little-endian colour PFM (rows stored bottom to top).
 fn write_pfm(path: &Path, w: usize, h: usize, f: impl Fn(usize, usize) -> [f32; 3]) {
@@ -24,21 +16,6 @@ fn write_pfm(path: &Path, w: usize, h: usize, f: impl Fn(usize, usize) -> [f32; 
         }
     }
     std::fs::write(path, bytes).unwrap();
-}
-
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(args: &[&str]) -> Out {
-    let o = sh9().args(args).output().unwrap();
-    Out {
-        code: o.status.code().unwrap_or(-1),
-        stdout: String::from_utf8_lossy(&o.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&o.stderr).into_owned(),
-    }
 }
 
 /// A failed run: exit 1, and the error is one line naming `what`.

@@ -2,42 +2,22 @@
 //! adapter named; a clear error for layouts and builds it cannot serve.
 #![cfg(feature = "gpu")]
 
-use assert_cmd::Command;
 use serde_json::Value;
-use std::path::PathBuf;
-
-fn probe(rel: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/probes")
-        .join(rel)
-        .display()
-        .to_string()
-}
+use sh9_testkit::probe_str as probe;
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let o = Command::cargo_bin("sh9")
-        .unwrap()
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
+    let o = sh9_testkit::cli::run(args);
+    (o.code, o.stdout, o.stderr)
 }
 
-/// Whether an adapter exists; with `SH9_REQUIRE_GPU=1` a missing one fails.
+/// Whether an adapter exists; otherwise a SKIP line (a failure with
+/// `SH9_REQUIRE_GPU=1`).
 fn have_gpu() -> bool {
-    if !sh9_render::list_adapters().is_empty() {
-        return true;
+    let ok = !sh9_render::list_adapters().is_empty();
+    if !ok {
+        sh9_testkit::gpu::skip("no GPU adapter");
     }
-    assert!(
-        std::env::var("SH9_REQUIRE_GPU").map_or(true, |v| v != "1"),
-        "SH9_REQUIRE_GPU=1 but no GPU adapter"
-    );
-    eprintln!("SKIPPED: no GPU adapter");
-    false
+    ok
 }
 
 fn coefficients(doc: &Value) -> Vec<f64> {

@@ -2,28 +2,11 @@
 //! coefficients JSON (issue 16, item 3), and every subcommand words a
 //! missing or unrecognised file the same way, on one line, once.
 
-use assert_cmd::Command;
-use std::path::PathBuf;
-
-fn probe(rel: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/probes")
-        .join(rel)
-        .display()
-        .to_string()
-}
+use sh9_testkit::probe_str as probe;
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let o = Command::cargo_bin("sh9")
-        .unwrap()
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
+    let o = sh9_testkit::cli::run(args);
+    (o.code, o.stdout, o.stderr)
 }
 
 fn numbers(s: &str) -> Vec<f64> {

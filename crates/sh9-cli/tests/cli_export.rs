@@ -1,40 +1,12 @@
 //! `sh9 coeffs --format/--rotate/--window`, `min_irradiance`, `sh9 export`
 //! and `sh9 eval` end to end, with one test per bad-input case.
 
-use assert_cmd::Command;
 use serde_json::Value;
 use sh9::ShCoeffs;
+use sh9_testkit::cli::run;
+use sh9_testkit::cli::run_in;
+use sh9_testkit::probe;
 use std::path::{Path, PathBuf};
-
-fn probe(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/probes")
-        .join(rel)
-}
-
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run_in(args: &[&str], stdin: Option<&str>) -> Out {
-    let mut c = Command::cargo_bin("sh9").unwrap();
-    c.args(args);
-    if let Some(s) = stdin {
-        c.write_stdin(s.to_string());
-    }
-    let o = c.output().unwrap();
-    Out {
-        code: o.status.code().unwrap_or(-1),
-        stdout: String::from_utf8_lossy(&o.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&o.stderr).into_owned(),
-    }
-}
-
-fn run(args: &[&str]) -> Out {
-    run_in(args, None)
-}
 
 fn ok_json(args: &[&str]) -> Value {
     let o = run(args);

@@ -2,47 +2,19 @@
 //! camera rays fitted back, an 8-bit sRGB ball, the output forms, and one
 //! test per bad input (one line on stderr naming the file, exit status).
 
-use assert_cmd::Command;
 use serde_json::Value;
 use sh9::ShCoeffs;
+use sh9_testkit::cli::run;
+use sh9_testkit::cli::Out;
 use std::f64::consts::PI;
 use std::path::Path;
 
 fn grace() -> ShCoeffs {
     // RH2001's Grace Cathedral table.
-    ShCoeffs::from_array([
-        [0.79, 0.44, 0.54],
-        [0.39, 0.35, 0.60],
-        [-0.34, -0.18, -0.27],
-        [-0.29, -0.06, 0.01],
-        [-0.11, -0.05, -0.12],
-        [-0.26, -0.22, -0.47],
-        [-0.16, -0.09, -0.15],
-        [0.56, 0.21, 0.14],
-        [0.21, -0.05, -0.30],
-    ])
+    ShCoeffs::from_array(sh9_testkit::GRACE_TABLE)
 }
 
 const ALBEDO: [f64; 3] = [0.8, 0.6, 0.4];
-
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(args: &[&str]) -> Out {
-    let o = Command::cargo_bin("sh9")
-        .unwrap()
-        .args(args)
-        .output()
-        .unwrap();
-    Out {
-        code: o.status.code().unwrap_or(-1),
-        stdout: String::from_utf8_lossy(&o.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&o.stderr).into_owned(),
-    }
-}
 
 fn coeffs_of(doc: &Value) -> ShCoeffs {
     let rows = doc["coefficients"].as_array().unwrap();

@@ -1,36 +1,13 @@
 //! `sh9 irradiance` and `sh9 compare` end to end: happy paths, RH2001's
 //! error claims on the Debevec probes, one test per bad-input case.
 
-use assert_cmd::Command;
 use serde_json::Value;
 use sh9_io::{Image, SaveOptions};
+use sh9_testkit::cli::run;
+use sh9_testkit::cli::Out;
+use sh9_testkit::probe;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
-
-fn probe(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/probes")
-        .join(rel)
-}
-
-struct Out {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(args: &[&str]) -> Out {
-    let o = Command::cargo_bin("sh9")
-        .unwrap()
-        .args(args)
-        .output()
-        .unwrap();
-    Out {
-        code: o.status.code().unwrap_or(-1),
-        stdout: String::from_utf8_lossy(&o.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&o.stderr).into_owned(),
-    }
-}
 
 fn ok(args: &[&str]) -> Out {
     let o = run(args);

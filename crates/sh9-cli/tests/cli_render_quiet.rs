@@ -29,6 +29,7 @@ fn no_driver_noise_on_a_successful_render() {
         // No adapter on this machine: the one line says what to install.
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(err.contains("apt-get install"), "{err}");
+        sh9_testkit::gpu::skip("no GPU adapter (the no-adapter message was checked)");
         return;
     }
     assert_eq!(err, "", "--adapter list");

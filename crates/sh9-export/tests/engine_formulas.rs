@@ -39,15 +39,7 @@ fn probe_dir_of_image(u: f64, v: f64) -> [f64; 3] {
 }
 
 fn dirs() -> Vec<[f64; 3]> {
-    let n = 500;
-    (0..n)
-        .map(|k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-            let r = (1.0 - z * z).sqrt();
-            let p = k as f64 * PI * (3.0 - 5f64.sqrt());
-            [r * p.cos(), r * p.sin(), z]
-        })
-        .collect()
+    sh9::quadrature::fibonacci_sphere(500)
 }
 
 fn json(f: Format) -> Value {

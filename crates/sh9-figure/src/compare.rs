@@ -22,6 +22,8 @@ pub struct CompareFigure<'a> {
     pub sh: &'a [[f64; 3]],
     /// `sh9::metrics::compare` of the two.
     pub report: &'a ErrorReport,
+    /// Bands of the SH map (3: the nine coefficients).
+    pub bands: usize,
     /// Seconds for the projection and the SH map.
     pub sh_seconds: f64,
     /// Seconds for the exact map.
@@ -72,11 +74,11 @@ fn draw_map(
 fn panels(cv: &mut Canvas, c: &CompareFigure, f: &Frame) -> f64 {
     let title_y = f.map_y - f.line - 4;
     let titles = [
-        "EXACT: SUM OVER ALL TEXELS",
-        "FROM 9 COEFFICIENTS (SH)",
-        "(E_SH - E) / PHI, LUMINANCE",
+        "EXACT: SUM OVER ALL TEXELS".to_string(),
+        format!("FROM {} COEFFICIENTS (SH)", c.bands * c.bands),
+        "(E_SH - E) / PHI, LUMINANCE".to_string(),
     ];
-    for (x, t) in f.xs.iter().zip(titles) {
+    for (x, t) in f.xs.iter().zip(&titles) {
         cv.text(*x, title_y, t, f.s, INK);
     }
     let peak = c
@@ -142,13 +144,15 @@ pub fn compare_figure(c: &CompareFigure) -> Canvas {
     );
     let peak = panels(&mut cv, c, &f);
     // Legend under panels 1-2. RH2001's predicted speed-up of the SH
-    // method: O(T S) / O(9 S) = T / 9 for T output texels.
-    let predicted = c.report.texels as f64 / 9.0;
+    // method: O(T S) / O(9 S) = T / 9 for T output texels (T / N^2 for N
+    // bands).
+    let n2 = c.bands * c.bands;
+    let predicted = c.report.texels as f64 / n2 as f64;
     let legend = [
         format!("MAPS: E SCALED BY 1/{peak:.4} (BRIGHTEST EXACT TEXEL = WHITE), SRGB"),
         "ERROR: BLUE = SH TOO DARK, RED = SH TOO BRIGHT, GREY = NO TEXEL".to_string(),
         format!(
-            "TIME: SH {:.2} MS, EXACT {:.0} MS: {:.0}X FASTER (RH2001: T/9 = {predicted:.0}X)",
+            "TIME: SH {:.2} MS, EXACT {:.0} MS: {:.0}X FASTER (RH2001: T/{n2} = {predicted:.0}X)",
             1e3 * c.sh_seconds,
             1e3 * c.exact_seconds,
             c.exact_seconds / c.sh_seconds,

@@ -155,29 +155,16 @@ pub fn fit_figure(r: &FitFigure) -> Canvas {
         p.err[i].map_or(EMPTY, |e| diverging(e / m))
     });
     colour_bar(&mut cv, (xs[2], bar_y, pw, bar_h), m, gap, s);
-    cv.text(
-        xs[0],
-        legend_y,
-        &format!(
+    let legend = [
+        format!(
             "IMAGES SCALED BY 1/{:.4} (BRIGHTEST FITTED PIXEL = WHITE), SRGB",
             p.peak
         ),
-        s,
-        INK,
-    );
-    cv.text(
-        xs[0],
-        legend_y + line,
-        "ERROR: BLUE = FIT TOO DARK, RED = TOO BRIGHT, GREY = PIXEL NOT USED",
-        s,
-        INK,
-    );
-    cv.text(
-        xs[0],
-        legend_y + 2 * line,
-        "COLOUR SCALE: 99TH PERCENTILE OF |ERROR|; LARGER VALUES SATURATE",
-        s,
-        INK,
-    );
+        "ERROR: BLUE = FIT TOO DARK, RED = TOO BRIGHT, GREY = PIXEL NOT USED".to_string(),
+        "COLOUR SCALE: 99TH PERCENTILE OF |ERROR|; LARGER VALUES SATURATE".to_string(),
+    ];
+    for (i, t) in legend.iter().enumerate() {
+        cv.text(xs[0], legend_y + i * line, t, s, INK);
+    }
     cv
 }

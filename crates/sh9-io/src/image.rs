@@ -42,6 +42,15 @@ impl Image {
         })
     }
 
+    /// The pixels as the core's borrowed view (what projection takes).
+    pub fn view(&self) -> sh9::ImageView<'_> {
+        sh9::ImageView {
+            width: self.width,
+            height: self.height,
+            data: &self.data,
+        }
+    }
+
     /// Number of pixels.
     pub fn pixel_count(&self) -> usize {
         self.width * self.height

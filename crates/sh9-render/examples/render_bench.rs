@@ -62,17 +62,7 @@ fn main() -> Result<(), RenderError> {
     let mesh = shapes::uv_sphere(1.0, segments, segments / 2 + 1);
     let scene = Scene::single(mesh, Material::default());
     let gpu_scene = renderer.upload(&scene)?;
-    let grace = sh9::ShCoeffs::from_array([
-        [0.79, 0.44, 0.54],
-        [0.39, 0.35, 0.60],
-        [-0.34, -0.18, -0.27],
-        [-0.29, -0.06, 0.01],
-        [-0.11, -0.05, -0.12],
-        [-0.26, -0.22, -0.47],
-        [-0.16, -0.09, -0.15],
-        [0.56, 0.21, 0.14],
-        [0.21, -0.05, -0.30],
-    ]);
+    let grace = sh9::ShCoeffs::from_array(sh9_testkit::GRACE_TABLE);
     let mut sh = RenderSettings::new(w, h, Lighting::from_coeffs(&grace));
     sh.background = Background::Color([32, 32, 32]);
     let mut albedo = sh.clone();

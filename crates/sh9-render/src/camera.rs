@@ -14,6 +14,14 @@
 use crate::math::{self, Mat4, Vec3};
 use crate::mesh::Bounds;
 
+/// The framing margin, shared with the viewer (web/src/math/camera.ts
+/// uses the same two constants and formula; tests/framing/cases.json holds
+/// the cases both are tested on): every corner of the scene's box lies
+/// inside this fraction of each half field of view, a 5% margin per side.
+pub const FRAME_FILL: f64 = 0.95;
+/// ... and the camera is never nearer than this many bounding-sphere radii.
+pub const FRAME_MIN_RADII: f64 = 1.05;
+
 /// User-facing camera parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OrbitCamera {
@@ -112,7 +120,7 @@ impl OrbitCamera {
 }
 
 /// Smallest camera distance from `target` along `-forward` at which every
-/// corner of `b` projects inside `[-0.95, 0.95]` of both half-extents
+/// corner of `b` projects inside `[-FRAME_FILL, FRAME_FILL]` of both half-extents
 /// (`half_h`, `half_v` are the tangents of the half fields of view). For a
 /// corner `p` (relative to the target) at depth `D + p.forward`, the
 /// condition `|p.right| <= t (D + p.forward)` gives
@@ -126,7 +134,7 @@ fn frame_box(
     half_h: f64,
     half_v: f64,
 ) -> f64 {
-    let (th, tv) = (0.95 * half_h, 0.95 * half_v);
+    let (th, tv) = (FRAME_FILL * half_h, FRAME_FILL * half_v);
     let mut d: f64 = 0.0;
     for k in 0..8 {
         let c = [
@@ -141,7 +149,7 @@ fn frame_box(
             .max(math::dot(p, up).abs() / tv - z);
     }
     // Never inside the box's bounding sphere.
-    d.max(1.05 * b.radius())
+    d.max(FRAME_MIN_RADII * b.radius())
 }
 
 impl Camera {

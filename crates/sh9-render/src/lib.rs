@@ -31,7 +31,6 @@
 
 pub mod background;
 pub mod camera;
-pub mod caption;
 pub mod cpu_ref;
 pub mod dynamic;
 pub mod error;

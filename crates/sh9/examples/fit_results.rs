@@ -7,59 +7,16 @@
 //! Run: `bash scripts/fit_results.sh` (prints a Markdown table).
 
 use sh9::fit::{self, Albedo, Circle, FitOptions, PixelPolicy, SphereCamera, SphereGeometry};
-use sh9::layout::{EnvLayout, LayoutKind};
 use sh9::metrics::{luminance, total_intensity};
 use sh9::{irradiance, ImageView, ShCoeffs};
 use std::f64::consts::PI;
-use std::path::Path;
 
 const SIZE: usize = 128;
 const R: f64 = 60.0;
 
-const PROBES: [(&str, LayoutKind, usize); 7] = [
-    ("angular/grace_probe.hdr", LayoutKind::Angular, 10),
-    ("cross/grace_cross.hdr", LayoutKind::VCross, 8),
-    ("cross/rnl_cross.hdr", LayoutKind::VCross, 8),
-    ("cross/stpeters_cross.hdr", LayoutKind::VCross, 8),
-    ("latlong/grace_latlong_512x256.hdr", LayoutKind::LatLong, 4),
-    (
-        "latlong/stpeters_latlong_1500x750.hdr",
-        LayoutKind::LatLong,
-        10,
-    ),
-    ("cube/pisa", LayoutKind::Faces, 8),
-];
-
-fn load(root: &Path, rel: &str, kind: LayoutKind, factor: usize) -> (sh9_io::Image, EnvLayout) {
-    let path = root.join(rel);
-    let img = if kind == LayoutKind::Faces {
-        let faces: Vec<_> = sh9_io::FACE_NAMES
-            .iter()
-            .map(|f| path.join(format!("{f}.hdr")))
-            .collect();
-        sh9_io::load_cube_faces(&faces).expect(rel).0
-    } else {
-        sh9_io::load(&path).expect(rel).image
-    };
-    let small = img.resample_box(img.width / factor, img.height / factor);
-    let layout = EnvLayout::new(kind, small.width, small.height).unwrap();
-    (small, layout)
-}
-
-/// Deterministic standard normal numbers (xorshift64* and Box-Muller).
-struct Gauss(u64);
-impl Gauss {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        ((self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn next(&mut self) -> f64 {
-        let (a, b) = (self.uniform(), self.uniform());
-        (-2.0 * a.ln()).sqrt() * (2.0 * PI * b).cos()
-    }
-}
+/// Reduction factors of the seven shared probes (sh9_testkit::probes::DEBEVEC
+/// order).
+const FACTORS: [usize; 7] = [10, 8, 8, 8, 4, 10, 8];
 
 /// Max and mean over `normals` of |E_a - E_b| / Phi (luminance).
 fn irr_err(a: &ShCoeffs, b: &ShCoeffs, normals: &[[f64; 3]], phi: f64) -> (f64, f64) {
@@ -74,7 +31,6 @@ fn irr_err(a: &ShCoeffs, b: &ShCoeffs, normals: &[[f64; 3]], phi: f64) -> (f64, 
 }
 
 fn main() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/probes");
     let geom = SphereGeometry::new(
         Circle {
             cx: 64.0,
@@ -86,18 +42,11 @@ fn main() {
         SIZE,
     )
     .unwrap();
-    let sphere: Vec<[f64; 3]> = (0..4000)
-        .map(|k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / 4000.0;
-            let r = (1.0 - z * z).sqrt();
-            let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
-            [r * phi.cos(), r * phi.sin(), z]
-        })
-        .collect();
+    let sphere = sh9::quadrature::fibonacci_sphere(4000);
     println!("| probe (reduced map) | pixels | condition | coeff. error clean | E error max / mean, visible, clean | coeff. error 1% noise | E error max / mean, visible, noise | noise: max \\|error\\| / std. error | SH error max (visible) | E error max, whole sphere, clean |");
     println!("|---|---|---|---|---|---|---|---|---|---|");
-    for (rel, kind, factor) in PROBES {
-        let (img, layout) = load(&root, rel, kind, factor);
+    for ((rel, kind), factor) in sh9_testkit::probes::DEBEVEC.into_iter().zip(FACTORS) {
+        let (img, layout) = sh9_testkit::probes::small(rel, kind, factor).expect(rel);
         let view = ImageView::new(img.width, img.height, &img.data).unwrap();
         let proj = sh9::project(&view, &layout).unwrap();
         let texels = sh9::reference::Texels::<f64>::from_image(&view, &layout).unwrap();
@@ -117,15 +66,7 @@ fn main() {
         };
         let clean = fit::fit(&set.samples, &opts).unwrap();
         let mut noisy = set.samples.clone();
-        let n = noisy.len() as f64;
-        let mean: [f64; 3] =
-            std::array::from_fn(|c| noisy.iter().map(|s| s.radiance[c]).sum::<f64>() / n);
-        let mut g = Gauss(42);
-        for s in &mut noisy {
-            for c in 0..3 {
-                s.radiance[c] += 0.01 * mean[c] * g.next();
-            }
-        }
+        sh9_testkit::noise::add_noise(&mut noisy, 0.01, 42);
         let nf = fit::fit(&noisy, &opts).unwrap();
         let phi = total_intensity(&proj)[3];
         let vis: Vec<[f64; 3]> = set.samples.iter().map(|s| s.normal).collect();

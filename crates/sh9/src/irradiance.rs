@@ -134,17 +134,7 @@ mod tests {
 
     fn sample_coeffs() -> ShCoeffs {
         // Grace Cathedral as printed in RH2001 (any values would do).
-        ShCoeffs::from_array([
-            [0.79, 0.44, 0.54],
-            [0.39, 0.35, 0.60],
-            [-0.34, -0.18, -0.27],
-            [-0.29, -0.06, 0.01],
-            [-0.11, -0.05, -0.12],
-            [-0.26, -0.22, -0.47],
-            [-0.16, -0.09, -0.15],
-            [0.56, 0.21, 0.14],
-            [0.21, -0.05, -0.30],
-        ])
+        ShCoeffs::from_array(sh9_testkit::GRACE_TABLE)
     }
 
     #[test]
@@ -187,12 +177,7 @@ mod tests {
         // Deterministic spread of unit normals (Fibonacci sphere), both
         // evaluations are the same polynomial: agree to rounding (1e-13 abs
         // on values of order 1).
-        let n = 2000;
-        for k in 0..n {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-            let r = (1.0 - z * z).sqrt();
-            let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
-            let d = [r * phi.cos(), r * phi.sin(), z];
+        for d in crate::quadrature::fibonacci_sphere(2000) {
             let a = irradiance(&l, d);
             let b = irradiance_matrix(&ms, d);
             for ch in 0..3 {

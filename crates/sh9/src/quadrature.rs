@@ -1,6 +1,7 @@
-//! Gauss-Legendre nodes and weights on [-1, 1], computed by Newton iteration
-//! on the Legendre recurrence (Press et al., Numerical Recipes 3rd ed. 4.6.1,
-//! `gauleg`; the method, not the code).
+//! Quadrature: Gauss-Legendre nodes and weights on [-1, 1], computed by
+//! Newton iteration on the Legendre recurrence (Press et al., Numerical
+//! Recipes 3rd ed. 4.6.1, `gauleg`; the method, not the code), and the
+//! Fibonacci sphere, sh9's one set of nearly uniform sample directions.
 
 use std::f64::consts::PI;
 
@@ -64,6 +65,24 @@ impl GaussRule {
     }
 }
 
+/// `n` nearly uniform unit vectors, the Fibonacci sphere (González 2010,
+/// "Measurement of areas on a sphere using Fibonacci and latitude-longitude
+/// lattices"): point k at height `z = 1 - 2 (k + 1/2) / n`, equal-area
+/// bands, and azimuth `k * pi (3 - sqrt 5)`, the golden angle. Each point
+/// stands for `4 pi / n` sr. Used wherever sh9 samples the sphere (sampled
+/// minima, window changes, exposure of figures, tests).
+pub fn fibonacci_sphere(n: usize) -> Vec<[f64; 3]> {
+    let golden = PI * (3.0 - 5f64.sqrt());
+    (0..n)
+        .map(|k| {
+            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
+            let r = (1.0 - z * z).sqrt();
+            let phi = k as f64 * golden;
+            [r * phi.cos(), r * phi.sin(), z]
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -76,5 +95,21 @@ mod tests {
         assert!((v - 512.0 / 9.0).abs() < 1e-11);
         let (_, w) = gauss_legendre(7);
         assert!((w.iter().sum::<f64>() - 2.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn fibonacci_sphere_is_unit_and_balanced() {
+        let d = fibonacci_sphere(1000);
+        assert_eq!(d.len(), 1000);
+        let mut sum = [0.0f64; 3];
+        for v in &d {
+            // Unit length to rounding.
+            assert!((v.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-14);
+            (0..3).for_each(|i| sum[i] += v[i]);
+        }
+        // The heights are symmetric about 0 (exactly, up to rounding); the
+        // x, y sums of a golden-angle spiral stay small (< 1% of n here).
+        assert!(sum[2].abs() < 1e-9, "{sum:?}");
+        assert!(sum[0].abs() < 10.0 && sum[1].abs() < 10.0, "{sum:?}");
     }
 }

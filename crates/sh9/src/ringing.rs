@@ -199,15 +199,6 @@ mod tests {
     use crate::irradiance::irradiance;
     use std::f64::consts::PI;
 
-    fn fibonacci(n: usize) -> impl Iterator<Item = [f64; 3]> {
-        (0..n).map(move |k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-            let r = (1.0 - z * z).sqrt();
-            let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
-            [r * phi.cos(), r * phi.sin(), z]
-        })
-    }
-
     /// A point light of power `p` in direction `s`: `L_lm = p Y_lm(s)`.
     fn point_light(s: [f64; 3], p: f64) -> ShCoeffs {
         let y = basis::eval(s);
@@ -284,7 +275,7 @@ mod tests {
             }
             seeds.push(c);
         }
-        let dirs: Vec<[f64; 3]> = fibonacci(200_000).collect();
+        let dirs = crate::quadrature::fibonacci_sphere(200_000);
         for c in &seeds {
             let exact = min_irradiance(c);
             let mut best = [f64::INFINITY; 3];

@@ -6,25 +6,13 @@ use sh9::fit::{
     self, Albedo, Circle, FitError, FitOptions, PixelPolicy, Robust, Sample, SphereCamera,
     SphereGeometry, Tikhonov,
 };
-use sh9::layout::{EnvLayout, LayoutKind};
 use sh9::metrics::luminance;
 use sh9::{irradiance, ImageView, ShCoeffs};
 use std::f64::consts::PI;
-use std::path::Path;
 
 /// RH2001's Grace Cathedral table (any plausible lighting would do).
 fn grace() -> ShCoeffs {
-    ShCoeffs::from_array([
-        [0.79, 0.44, 0.54],
-        [0.39, 0.35, 0.60],
-        [-0.34, -0.18, -0.27],
-        [-0.29, -0.06, 0.01],
-        [-0.11, -0.05, -0.12],
-        [-0.26, -0.22, -0.47],
-        [-0.16, -0.09, -0.15],
-        [0.56, 0.21, 0.14],
-        [0.21, -0.05, -0.30],
-    ])
+    ShCoeffs::from_array(sh9_testkit::GRACE_TABLE)
 }
 
 const SIZE: usize = 64;
@@ -129,17 +117,14 @@ fn full_sphere_of_normals_has_singular_values_a_l() {
     // has singular values A_l: pi, 2pi/3 (x3), pi/4 (x5). The lattice's
     // quadrature error for degree-4 products is below 1e-3 at 20000 points.
     let n = 20000;
-    let s: Vec<Sample> = (0..n)
-        .map(|k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-            let r = (1.0 - z * z).sqrt();
-            let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
-            Sample {
-                normal: [r * phi.cos(), r * phi.sin(), z],
-                radiance: [1.0; 3],
-                weight: 4.0 * PI / n as f64,
-                pixel: k,
-            }
+    let s: Vec<Sample> = sh9::quadrature::fibonacci_sphere(n)
+        .into_iter()
+        .enumerate()
+        .map(|(k, normal)| Sample {
+            normal,
+            radiance: [1.0; 3],
+            weight: 4.0 * PI / n as f64,
+            pixel: k,
         })
         .collect();
     let f = fit::fit(&s, &FitOptions::default()).unwrap();
@@ -179,44 +164,15 @@ fn hemisphere_conditioning() {
     assert!(worst[2] < -0.5 && worst[6] > 0.5, "{worst:?}");
 }
 
-/// A Debevec probe, box-filtered down to a small map so that the exact
-/// integral over every texel for each of the ball's ~2800 normals stays
-/// well under a second.
-fn small_probe(rel: &str, kind: LayoutKind, factor: usize) -> Option<(sh9_io::Image, EnvLayout)> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/probes");
-    let path = root.join(rel);
-    let img = if kind == LayoutKind::Faces {
-        let faces: Vec<_> = sh9_io::FACE_NAMES
-            .iter()
-            .map(|f| path.join(format!("{f}.hdr")))
-            .collect();
-        sh9_io::load_cube_faces(&faces).ok()?.0
-    } else {
-        sh9_io::load(&path).ok()?.image
-    };
-    let small = img.resample_box(img.width / factor, img.height / factor);
-    let layout = EnvLayout::new(kind, small.width, small.height).unwrap();
-    Some((small, layout))
-}
-
-const PROBES: [(&str, LayoutKind, usize); 7] = [
-    ("angular/grace_probe.hdr", LayoutKind::Angular, 20),
-    ("cross/grace_cross.hdr", LayoutKind::VCross, 16),
-    ("cross/rnl_cross.hdr", LayoutKind::VCross, 16),
-    ("cross/stpeters_cross.hdr", LayoutKind::VCross, 16),
-    ("latlong/grace_latlong_512x256.hdr", LayoutKind::LatLong, 8),
-    (
-        "latlong/stpeters_latlong_1500x750.hdr",
-        LayoutKind::LatLong,
-        25,
-    ),
-    ("cube/pisa", LayoutKind::Faces, 16),
-];
+/// Reduction factors of the seven shared probes (sh9_testkit::probes::DEBEVEC
+/// order): small maps, so that the exact integral over every texel for each
+/// of the ball's ~2800 normals stays well under a second.
+const FACTORS: [usize; 7] = [20, 16, 16, 16, 8, 25, 16];
 
 #[test]
 fn debevec_probes_exact_integral() {
-    for (rel, kind, factor) in PROBES {
-        let (img, layout) = small_probe(rel, kind, factor).expect(rel);
+    for ((rel, kind), factor) in sh9_testkit::probes::DEBEVEC.into_iter().zip(FACTORS) {
+        let (img, layout) = sh9_testkit::probes::small(rel, kind, factor).expect(rel);
         let view = ImageView::new(img.width, img.height, &img.data).unwrap();
         let proj = sh9::project(&view, &layout).unwrap();
         let texels = sh9::reference::Texels::<f32>::from_image(&view, &layout).unwrap();
@@ -257,34 +213,11 @@ fn debevec_probes_exact_integral() {
     }
 }
 
-/// Deterministic standard normal numbers (xorshift64* and Box-Muller).
-struct Gauss(u64);
-impl Gauss {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let v = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-        ((v >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn next(&mut self) -> f64 {
-        let (a, b) = (self.uniform(), self.uniform());
-        (-2.0 * a.ln()).sqrt() * (2.0 * PI * b).cos()
-    }
-}
-
 /// The ball under [`grace`] (albedo 1) with Gaussian noise of 1% of each
 /// channel's mean radiance added to every pixel.
 fn noisy_samples(seed: u64) -> Vec<Sample> {
     let mut s = samples_of(&render(lambertian(&grace(), [1.0; 3])));
-    let n = s.len() as f64;
-    let mean: [f64; 3] = std::array::from_fn(|c| s.iter().map(|p| p.radiance[c]).sum::<f64>() / n);
-    let mut g = Gauss(seed);
-    for p in &mut s {
-        for c in 0..3 {
-            p.radiance[c] += 0.01 * mean[c] * g.next();
-        }
-    }
+    sh9_testkit::noise::add_noise(&mut s, 0.01, seed);
     s
 }
 

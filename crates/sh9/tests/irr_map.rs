@@ -9,17 +9,7 @@ use std::f64::consts::PI;
 
 fn grace() -> ShCoeffs {
     // RH2001's Grace Cathedral coefficients (any varied values would do).
-    ShCoeffs::from_array([
-        [0.79, 0.44, 0.54],
-        [0.39, 0.35, 0.60],
-        [-0.34, -0.18, -0.27],
-        [-0.29, -0.06, 0.01],
-        [-0.11, -0.05, -0.12],
-        [-0.26, -0.22, -0.47],
-        [-0.16, -0.09, -0.15],
-        [0.56, 0.21, 0.14],
-        [0.21, -0.05, -0.30],
-    ])
+    ShCoeffs::from_array(sh9_testkit::GRACE_TABLE)
 }
 
 fn layouts() -> Vec<EnvLayout> {

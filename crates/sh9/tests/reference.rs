@@ -33,17 +33,7 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-/// Deterministic spread of unit vectors (Fibonacci sphere).
-fn fibonacci(n: usize) -> Vec<[f64; 3]> {
-    (0..n)
-        .map(|k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-            let r = (1.0 - z * z).sqrt();
-            let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
-            [r * phi.cos(), r * phi.sin(), z]
-        })
-        .collect()
-}
+use sh9::quadrature::fibonacci_sphere as fibonacci;
 
 /// `f(direction)` at every texel centre of `layout` (0 where none).
 fn render(layout: &EnvLayout, f: impl Fn([f64; 3]) -> [f64; 3]) -> Vec<f32> {

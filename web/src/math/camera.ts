@@ -1,12 +1,14 @@
 // The orbit camera, a port of crates/sh9-render/src/camera.rs so the page
-// and `sh9 render` frame a scene the same way.
+// and `sh9 render` frame a scene the same way: the same constants and
+// formula, tested on the same cases (tests/framing/cases.json).
 //
 // World frame = sh9's probe frame (x right, y up, +z the centre of the
 // angular probe). At yaw 0, pitch 0 the camera sits on the +z side of the
 // target looking down -z; positive yaw orbits it toward +x, positive pitch
 // raises it.
 
-import { type Mat4, type Vec3, add, cross, dot, normalize, scale } from './mat';
+import { type Box } from '../mesh/types';
+import { type Mat4, type Vec3, add, cross, dot, length, normalize, scale, sub } from './mat';
 
 export interface Orbit {
   yawDeg: number;
@@ -29,25 +31,50 @@ export interface Camera {
   far: number;
 }
 
-/** Resolves the orbit around a bounding sphere (centre, radius) for a
- *  `width x height` viewport. The framing distance fits the sphere into
- *  the narrower field of view with a 10% margin, as sh9-render does. */
-export function resolve(o: Orbit, center: Vec3, radius: number, width: number, height: number): Camera {
+/** sh9-render's framing constants (crates/sh9-render/src/camera.rs
+ *  FRAME_FILL, FRAME_MIN_RADII): every corner of the box inside 95% of each
+ *  half field of view, never nearer than 1.05 bounding-sphere radii. Both
+ *  are tested on tests/framing/cases.json. */
+export const FRAME_FILL = 0.95;
+export const FRAME_MIN_RADII = 1.05;
+
+/** The smallest distance from the box's centre along -forward at which
+ *  every corner p (relative to the centre) projects inside FRAME_FILL of
+ *  both half-extents: |p.right| <= t (D + p.forward) gives
+ *  D >= |p.right| / t - p.forward, likewise for up (sh9-render's
+ *  frame_box). */
+function frameBox(b: Box, center: Vec3, right: Vec3, up: Vec3, forward: Vec3, halfH: number, halfV: number): number {
+  const [th, tv] = [FRAME_FILL * halfH, FRAME_FILL * halfV];
+  let d = 0;
+  for (let k = 0; k < 8; k++) {
+    const c: Vec3 = [k & 1 ? b.max[0] : b.min[0], k & 2 ? b.max[1] : b.min[1], k & 4 ? b.max[2] : b.min[2]];
+    const p = sub(c, center);
+    const z = dot(p, forward);
+    d = Math.max(d, Math.abs(dot(p, right)) / th - z, Math.abs(dot(p, up)) / tv - z);
+  }
+  return Math.max(d, FRAME_MIN_RADII * boxRadius(b));
+}
+
+const boxRadius = (b: Box): number => 0.5 * length(sub(b.max, b.min));
+
+/** Resolves the orbit around the box's centre for a `width x height`
+ *  viewport, as sh9-render's OrbitCamera::resolve with the default
+ *  distance (times `zoom`): the same right vector (cos yaw, 0, -sin yaw),
+ *  pitch limits, framing and depth range. */
+export function resolve(o: Orbit, box: Box, width: number, height: number): Camera {
   const aspect = Math.max(width, 1) / Math.max(height, 1);
   const fov = Math.min(Math.max(o.fovDeg, 1), 170);
   const halfV = Math.tan((fov * Math.PI) / 360);
-  const halfNarrow = aspect < 1 ? halfV * aspect : halfV;
-  const r = Math.max(radius, 1e-6);
-  // r / sin(atan(t)): the distance whose tangent cone has half-angle atan(t).
-  const s = halfNarrow / Math.sqrt(1 + halfNarrow * halfNarrow);
-  const distance = Math.max(((1.1 * r) / s) * o.zoom, 1e-6);
+  const r = Math.max(boxRadius(box), 1e-6);
+  const center = scale(add(box.min, box.max), 0.5);
   const yaw = (o.yawDeg * Math.PI) / 180;
-  const pitch = (Math.min(Math.max(o.pitchDeg, -89.9), 89.9) * Math.PI) / 180;
+  const pitch = (Math.min(Math.max(o.pitchDeg, -90), 90) * Math.PI) / 180;
   const dir: Vec3 = [Math.cos(pitch) * Math.sin(yaw), Math.sin(pitch), Math.cos(pitch) * Math.cos(yaw)];
-  const eye = add(center, scale(dir, distance));
   const forward = scale(dir, -1);
-  const right = normalize(cross(forward, [0, 1, 0]));
-  const up = cross(right, forward);
+  const right: Vec3 = [Math.cos(yaw), 0, -Math.sin(yaw)];
+  const up = normalize(cross(right, forward));
+  const distance = Math.max(frameBox(box, center, right, up, forward, halfV * aspect, halfV) * o.zoom, 1e-6);
+  const eye = add(center, scale(dir, distance));
   const far = (distance + r) * 1.01 + 1e-3;
   const near = Math.max(distance - r, far * 1e-4) * 0.99;
   return { eye, right, up, forward, fovYDeg: fov, aspect, near, far };

@@ -300,6 +300,5 @@ export async function loadGltf(bytes: Uint8Array, name: string): Promise<Mesh> {
     }
     p.texture = cache.get(p.image) ?? null;
   }
-  const b = bounds(parts);
-  return { name, parts, center: b.center, radius: b.radius };
+  return { name, parts, box: bounds(parts) };
 }

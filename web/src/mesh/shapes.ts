@@ -24,7 +24,7 @@ export function sphere(seg = 96): Mesh {
   }
   const indices = grid(rows, cols);
   const part: MeshPart = { positions, normals: positions.slice(), uvs, indices, baseColor: WHITE };
-  return { name: 'sphere', parts: [part], center: [0, 0, 0], radius: 1 };
+  return { name: 'sphere', parts: [part], box: { min: [-1, -1, -1], max: [1, 1, 1] } };
 }
 
 /** Torus around +y, major radius 0.7, minor 0.3 (outer radius 1). */
@@ -51,7 +51,7 @@ export function torus(seg = 96): Mesh {
     }
   }
   const part: MeshPart = { positions, normals, uvs, indices: grid(rows, cols), baseColor: WHITE };
-  return { name: 'torus', parts: [part], center: [0, 0, 0], radius: 1 };
+  return { name: 'torus', parts: [part], box: { min: [-1, -0.3, -1], max: [1, 0.3, 1] } };
 }
 
 /** Two triangles per cell of a (rows x cols) vertex grid with a seam column. */

@@ -19,13 +19,18 @@ export interface MeshPart {
 export interface Mesh {
   name: string;
   parts: MeshPart[];
-  /** Bounding sphere of all parts. */
-  center: [number, number, number];
-  radius: number;
+  /** Axis-aligned box of all parts (what the camera frames). */
+  box: Box;
 }
 
-/** Bounding sphere from the axis-aligned box of every part. */
-export function bounds(parts: MeshPart[]): { center: [number, number, number]; radius: number } {
+/** An axis-aligned box. */
+export interface Box {
+  min: [number, number, number];
+  max: [number, number, number];
+}
+
+/** The axis-aligned box of every part (a unit cube when there is none). */
+export function bounds(parts: MeshPart[]): Box {
   const lo = [Infinity, Infinity, Infinity];
   const hi = [-Infinity, -Infinity, -Infinity];
   for (const p of parts)
@@ -34,8 +39,6 @@ export function bounds(parts: MeshPart[]): { center: [number, number, number]; r
         lo[k] = Math.min(lo[k], p.positions[i + k]);
         hi[k] = Math.max(hi[k], p.positions[i + k]);
       }
-  if (!(lo[0] <= hi[0])) return { center: [0, 0, 0], radius: 1 };
-  const center: [number, number, number] = [0, 1, 2].map((k) => (lo[k] + hi[k]) / 2) as [number, number, number];
-  const radius = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2;
-  return { center, radius: radius > 0 ? radius : 1 };
+  if (!(lo[0] <= hi[0])) return { min: [-1, -1, -1], max: [1, 1, 1] };
+  return { min: lo as [number, number, number], max: hi as [number, number, number] };
 }

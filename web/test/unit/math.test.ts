@@ -1,11 +1,12 @@
 // Camera and matrix helpers: analytic cases.
 import { describe, expect, it } from 'vitest';
+import framing from '../../../tests/framing/cases.json';
 import { defaultOrbit, projection, ray, resolve, view } from '../../src/math/camera';
 import { mul4, mul4Vec, normalMatrix, scaleTranslate, toColumns } from '../../src/math/mat';
 
 describe('camera', () => {
   it('default view sits on +z looking down -z with +x to the right', () => {
-    const c = resolve(defaultOrbit(), [0, 0, 0], 1, 100, 100);
+    const c = resolve(defaultOrbit(), { min: [-1, -1, -1], max: [1, 1, 1] }, 100, 100);
     expect(c.eye[2]).toBeGreaterThan(1);
     expect(c.forward[2]).toBeCloseTo(-1, 12);
     expect(c.right[0]).toBeCloseTo(1, 12);
@@ -13,11 +14,13 @@ describe('camera', () => {
   });
 
   it('rays project back to their pixel centres (the shaders rely on it)', () => {
-    const c = resolve({ ...defaultOrbit(), yawDeg: 30, pitchDeg: 20 }, [0, 0, 0], 1, 320, 200);
+    const c = resolve({ ...defaultOrbit(), yawDeg: 30, pitchDeg: 20 }, { min: [-1, -1, -1], max: [1, 1, 1] }, 320, 200);
     const vp = mul4(projection(c), view(c));
     for (const [x, y] of [[0, 0], [160, 100], [319, 17]]) {
       const d = ray(c, x, y, 320, 200);
-      const p = [c.eye[0] + 3 * d[0], c.eye[1] + 3 * d[1], c.eye[2] + 3 * d[2], 1];
+      // A point on the ray as far as the box's centre: inside the depth range.
+      const t = Math.hypot(...c.eye);
+      const p = [c.eye[0] + t * d[0], c.eye[1] + t * d[1], c.eye[2] + t * d[2], 1];
       const clip = mul4Vec(vp, p);
       // Double precision throughout: 1e-9 px is rounding.
       expect(((clip[0] / clip[3] + 1) / 2) * 320 - 0.5).toBeCloseTo(x, 9);
@@ -28,11 +31,25 @@ describe('camera', () => {
     }
   });
 
-  it('the framing distance fits the bounding sphere with a 10% margin', () => {
-    // Tangent cone half-angle asin(r / d) must equal atan(tan(fov/2)) / 1.1 in sine.
-    const c = resolve(defaultOrbit(), [0, 0, 0], 2, 400, 300);
-    const d = Math.hypot(...c.eye);
-    expect(2 / d).toBeCloseTo(Math.sin(Math.atan(Math.tan((20 * Math.PI) / 180))) / 1.1, 12);
+  it('frames the shared cases as sh9-render does (tests/framing/cases.json)', () => {
+    // The same file is read by crates/sh9-render/tests/framing.rs; its
+    // expected values were computed independently from the definition.
+    expect(framing.cases.length).toBe(5);
+    for (const k of framing.cases) {
+      const box = { min: k.min as [number, number, number], max: k.max as [number, number, number] };
+      const c = resolve({ ...defaultOrbit(), yawDeg: k.yaw_deg, pitchDeg: k.pitch_deg, fovDeg: k.fov_deg }, box, k.width, k.height);
+      const centre = [0, 1, 2].map((i) => (k.min[i] + k.max[i]) / 2);
+      const d = Math.hypot(...[0, 1, 2].map((i) => c.eye[i] - centre[i]));
+      // f64 trigonometry on both sides: 1e-12 relative is rounding.
+      expect(Math.abs(d - k.distance), k.name).toBeLessThanOrEqual(1e-12 * k.distance);
+      for (let i = 0; i < 3; i++) expect(Math.abs(c.eye[i] - k.eye[i]), k.name).toBeLessThanOrEqual(1e-12 * k.distance);
+    }
+  });
+
+  it('the poles are well defined: at pitch -90 +x is right and +z up on screen', () => {
+    const c = resolve({ ...defaultOrbit(), pitchDeg: -90 }, { min: [-1, -1, -1], max: [1, 1, 1] }, 100, 100);
+    expect(c.right).toEqual([1, 0, -0]);
+    expect(c.up[2]).toBeCloseTo(1, 12);
   });
 });
 

@@ -22,7 +22,7 @@ function frame(): Frame {
   // A model matrix with distinct entries, to see column-major order.
   const model = [[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [0, 0, 0, 1]];
   return {
-    width: 64, height: 48, camera: resolve(defaultOrbit(), [0, 0, 0], 1, 64, 48), viewProj: identity4(), model,
+    width: 64, height: 48, camera: resolve(defaultOrbit(), { min: [-1, -1, -1], max: [1, 1, 1] }, 64, 48), viewProj: identity4(), model,
     irradiance: irr, exposure: 2.5, tonemap: 2, envRotation: [[0, 1, 0], [-1, 0, 0], [0, 0, 1]], showBackground: true, clear: [0, 0, 0],
   };
 }

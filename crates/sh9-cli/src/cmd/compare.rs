@@ -420,7 +420,16 @@ pub fn run(args: Args) -> Result<()> {
         args.bands,
     )?;
     if let Some(f) = &args.figure {
-        let canvas = crate::figure::compare_figure(&c);
+        let canvas = sh9_figure::compare_figure(&sh9_figure::CompareFigure {
+            name: &c.input.name,
+            layout: &c.out,
+            exact: &c.exact.values,
+            sh: &c.sh,
+            report: &c.report,
+            bands: c.bands,
+            sh_seconds: c.sh_s(),
+            exact_seconds: c.exact_s(),
+        });
         sh9_io::save_rgba8_png(f, canvas.width, canvas.height, &canvas.rgba)?;
     }
     if args.json {

@@ -47,14 +47,9 @@ fn lm(name: &str) -> (i32, i32) {
 
 /// Largest irradiance over the sphere (Fibonacci sampling), for exposure.
 fn max_irradiance(c: &sh9::ShCoeffs) -> f64 {
-    let n = 20000;
-    (0..n)
-        .map(|k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-            let r = (1.0 - z * z).sqrt();
-            let phi = k as f64 * std::f64::consts::PI * (3.0 - 5f64.sqrt());
-            sh9::irradiance::irradiance(c, [r * phi.cos(), r * phi.sin(), z])[0]
-        })
+    sh9::quadrature::fibonacci_sphere(20000)
+        .into_iter()
+        .map(|d| sh9::irradiance::irradiance(c, d)[0])
         .fold(0.0, f64::max)
 }
 
@@ -120,8 +115,7 @@ pub fn run(a: FiguresArgs) -> Result<()> {
         let line1 = format!("Figure {fig}: (l,m) = ({l},{m}), L = {value}");
         let line2 = format!("exposure {ev:+.1} EV, z up");
         let scale = (a.size / 256).max(1);
-        let (out, h) =
-            sh9_render::caption::with_caption(px, a.size, a.size, &[&line1, &line2], scale);
+        let (out, h) = sh9_figure::with_caption(px, a.size, a.size, &[&line1, &line2], scale);
         let file = format!("fig{fig}_{name}.png");
         let path = a.dir.join(&file);
         sh9_io::save_rgba8_png(&path, a.size as usize, h as usize, &out)?;

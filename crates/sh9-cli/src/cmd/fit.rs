@@ -335,7 +335,15 @@ pub fn run(a: FitArgs) -> Result<()> {
         warnings,
     };
     if let Some(f) = &a.figure {
-        let canvas = crate::figure::fit::fit_figure(&report);
+        let canvas = sh9_figure::fit_figure(&sh9_figure::FitFigure {
+            name: &report.name,
+            width: report.img.width,
+            height: report.img.height,
+            rgb: &report.img.data,
+            samples: &report.set,
+            fit: &report.fit,
+            albedo: report.opts.albedo.values(),
+        });
         sh9_io::save_rgba8_png(f, canvas.width, canvas.height, &canvas.rgba)?;
     }
     fit_output::print(&report, form)

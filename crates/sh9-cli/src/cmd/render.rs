@@ -484,18 +484,14 @@ pub(crate) mod tests {
             .a
     }
 
-    /// Whether GPU tests can run; with `SH9_REQUIRE_GPU=1` a missing adapter
-    /// fails instead of skipping.
+    /// Whether GPU tests can run: otherwise a SKIP line, or a failure with
+    /// `SH9_REQUIRE_GPU=1` (sh9_testkit::gpu::skip).
     pub(crate) fn have_gpu() -> bool {
-        if !sh9_render::list_adapters().is_empty() {
-            return true;
+        let ok = !sh9_render::list_adapters().is_empty();
+        if !ok {
+            sh9_testkit::gpu::skip("no GPU adapter");
         }
-        assert!(
-            std::env::var("SH9_REQUIRE_GPU").map_or(true, |v| v != "1"),
-            "SH9_REQUIRE_GPU=1 but no GPU adapter"
-        );
-        eprintln!("SKIPPED: no GPU adapter");
-        false
+        ok
     }
 
     #[test]

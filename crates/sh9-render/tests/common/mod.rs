@@ -3,17 +3,14 @@
 
 use sh9_render::*;
 
-/// A renderer on the best adapter, or `None` (test skipped, reason printed)
-/// when there is no adapter. With `SH9_REQUIRE_GPU=1` a missing adapter
-/// fails the test instead (CI sets it after installing Mesa).
+/// A renderer on the best adapter, or `None` when there is no adapter: a
+/// `SKIP <test>: <reason>` line on stderr, or with `SH9_REQUIRE_GPU=1` a
+/// failure (CI sets it after installing Mesa; sh9_testkit::gpu::skip).
 pub fn renderer() -> Option<Renderer> {
     match Gpu::new(&GpuOptions::default()).and_then(Renderer::new) {
         Ok(r) => Some(r),
         Err(e) => {
-            if std::env::var("SH9_REQUIRE_GPU").is_ok_and(|v| v == "1") {
-                panic!("SH9_REQUIRE_GPU=1 but no GPU renderer: {e}");
-            }
-            eprintln!("SKIPPED (no GPU adapter): {e}");
+            sh9_testkit::gpu::skip(&format!("no GPU renderer: {e}"));
             None
         }
     }
@@ -21,17 +18,7 @@ pub fn renderer() -> Option<Renderer> {
 
 /// Grace Cathedral's nine coefficients as printed in RH2001.
 pub fn grace() -> sh9::ShCoeffs {
-    sh9::ShCoeffs::from_array([
-        [0.79, 0.44, 0.54],
-        [0.39, 0.35, 0.60],
-        [-0.34, -0.18, -0.27],
-        [-0.29, -0.06, 0.01],
-        [-0.11, -0.05, -0.12],
-        [-0.26, -0.22, -0.47],
-        [-0.16, -0.09, -0.15],
-        [0.56, 0.21, 0.14],
-        [0.21, -0.05, -0.30],
-    ])
+    sh9::ShCoeffs::from_array(sh9_testkit::GRACE_TABLE)
 }
 
 /// One coefficient set to `v` (grey), all others zero.
@@ -42,11 +29,7 @@ pub fn only(name: &str, v: f64) -> sh9::ShCoeffs {
 }
 
 pub fn mesh_path(rel: &str) -> std::path::PathBuf {
-    std::path::PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/meshes/"
-    ))
-    .join(rel)
+    sh9_testkit::mesh(rel)
 }
 
 /// Where a test may write files (`target/.../sh9-render-tests/NAME`).
@@ -56,20 +39,12 @@ pub fn out_dir(name: &str) -> std::path::PathBuf {
     d
 }
 
-/// Fibonacci-sphere directions.
-pub fn fibonacci(n: usize) -> Vec<[f64; 3]> {
-    (0..n)
-        .map(|k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-            let r = (1.0 - z * z).sqrt();
-            let phi = k as f64 * std::f64::consts::PI * (3.0 - 5f64.sqrt());
-            [r * phi.cos(), r * phi.sin(), z]
-        })
-        .collect()
-}
+/// The core's Fibonacci sphere (one definition for every test).
+#[allow(unused_imports)]
+pub use sh9::quadrature::fibonacci_sphere as fibonacci;
 
-/// The best adapter's device, or `None` (skipped, reason printed) when there
-/// is none; with `SH9_REQUIRE_GPU=1` a missing adapter fails the test.
+/// The best adapter's device, or `None` when there is none (a SKIP line,
+/// or a failure with `SH9_REQUIRE_GPU=1`, as [`renderer`]).
 pub fn gpu() -> Option<Gpu> {
     match Gpu::new(&GpuOptions::default()) {
         Ok(g) => {
@@ -77,21 +52,14 @@ pub fn gpu() -> Option<Gpu> {
             Some(g)
         }
         Err(e) => {
-            if std::env::var("SH9_REQUIRE_GPU").is_ok_and(|v| v == "1") {
-                panic!("SH9_REQUIRE_GPU=1 but no GPU adapter: {e}");
-            }
-            eprintln!("SKIPPED (no GPU adapter): {e}");
+            sh9_testkit::gpu::skip(&format!("no GPU adapter: {e}"));
             None
         }
     }
 }
 
 pub fn probe_path(rel: &str) -> std::path::PathBuf {
-    std::path::PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/probes/"
-    ))
-    .join(rel)
+    sh9_testkit::probe(rel)
 }
 
 /// Relative L2 distance `|a - b| / |b|` over all 27 numbers.

@@ -73,14 +73,6 @@ pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-/// A deterministic spread of unit vectors (Fibonacci sphere).
-pub fn fibonacci(n: usize) -> Vec<[f64; 3]> {
-    (0..n)
-        .map(|k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-            let r = (1.0 - z * z).sqrt();
-            let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
-            [r * phi.cos(), r * phi.sin(), z]
-        })
-        .collect()
-}
+/// The core's Fibonacci sphere (one definition for every test).
+#[allow(unused_imports)]
+pub use sh9::quadrature::fibonacci_sphere as fibonacci;
