@@ -13,7 +13,10 @@ pub fn skip(reason: &str) {
     if require_gpu() {
         panic!("{test}: {reason}, and SH9_REQUIRE_GPU=1 forbids skipping");
     }
-    eprintln!("SKIP {test}: {reason}");
+    // Straight to the stderr handle: the test harness captures eprintln!
+    // (shown only on failure), and a skip must be seen in a passing run.
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "SKIP {test}: {reason}");
 }
 
 /// Whether this run forbids GPU skips (`SH9_REQUIRE_GPU=1`).

@@ -186,13 +186,23 @@ export async function setField(page, i, ch, value) {
   await f.dispatchEvent('change');
 }
 
-/** The sphere's disc in a W x H view at the default orbit (fov 40, framing
- *  as src/math/camera.ts: distance 1.1 / sin(atan(t_narrow))). */
+/** The camera distance of the default orbit (fov 40, front view) from the
+ *  unit sphere, framed as src/math/camera.ts and sh9-render frame a mesh:
+ *  its bounding box [-1, 1]^3 inside 95% of the narrower half field of view
+ *  (FRAME_FILL), the nearest corner plane at depth D - 1, so
+ *  D = 1 + 1 / (0.95 t_narrow), and at least 1.05 sqrt(3) (FRAME_MIN_RADII
+ *  times the box's radius). */
+export function frameDistance(w, h) {
+  const t = Math.tan((20 * Math.PI) / 180);
+  const narrow = w < h ? (t * w) / h : t;
+  return Math.max(1 + 1 / (0.95 * narrow), 1.05 * Math.sqrt(3));
+}
+
+/** The sphere's disc in a W x H view at the default orbit: the tangent cone
+ *  from the eye at frameDistance, projected. */
 export function sphereDisc(w, h) {
   const t = Math.tan((20 * Math.PI) / 180);
-  const aspect = w / h;
-  const narrow = aspect < 1 ? t * aspect : t;
-  const d = 1.1 / (narrow / Math.sqrt(1 + narrow * narrow));
+  const d = frameDistance(w, h);
   const sinA = 1 / d;
   const tanA = sinA / Math.sqrt(1 - sinA * sinA);
   return { cx: w / 2, cy: h / 2, r: (tanA / t) * (h / 2) };

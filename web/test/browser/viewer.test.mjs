@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import { exr, pfm } from './formats.mjs';
 import {
   repo, cliCoeffs, cliDoc, dropFile, launch, openPage, readShared, setField, shared, shotCanvas, shotPage, shownCoeffs,
-  sphereDisc, startServer, startStatic, waitReady,
+  frameDistance, sphereDisc, startServer, startStatic, waitReady,
 } from './harness.mjs';
 
 // Real probes (see ../shared/probes/MANIFEST.md).
@@ -68,8 +68,7 @@ function checkShading(img, E, what) {
   const { width: w, height: h } = img;
   const t = Math.tan((20 * Math.PI) / 180);
   const aspect = w / h;
-  const narrow = aspect < 1 ? t * aspect : t;
-  const D = 1.1 / (narrow / Math.sqrt(1 + narrow * narrow));
+  const D = frameDistance(w, h);
   const { cx, cy, r } = sphereDisc(w, h);
   let worst = 0, count = 0;
   for (let y = 0; y < h; y += 3)
