@@ -134,12 +134,7 @@ pub fn change(before: &ShCoeffs, after: &ShCoeffs) -> Change {
 /// `n` nearly uniform unit vectors (the Fibonacci sphere): point k at
 /// `z = 1 - 2 (k + 1/2) / n`, azimuth `k pi (3 - sqrt 5)` (the golden angle).
 pub(crate) fn fibonacci(n: usize) -> impl Iterator<Item = [f64; 3]> {
-    (0..n).map(move |k| {
-        let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-        let r = (1.0 - z * z).sqrt();
-        let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
-        [r * phi.cos(), r * phi.sin(), z]
-    })
+    crate::quadrature::fibonacci_sphere(n).into_iter()
 }
 
 /// Result of [`auto`].
