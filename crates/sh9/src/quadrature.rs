@@ -72,12 +72,13 @@ impl GaussRule {
 /// stands for `4 pi / n` sr. Used wherever sh9 samples the sphere (sampled
 /// minima, window changes, exposure of figures, tests).
 pub fn fibonacci_sphere(n: usize) -> Vec<[f64; 3]> {
-    let golden = PI * (3.0 - 5f64.sqrt());
     (0..n)
         .map(|k| {
             let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
             let r = (1.0 - z * z).sqrt();
-            let phi = k as f64 * golden;
+            // (k pi)(3 - sqrt 5), in this order: the same bits as the
+            // copies this function replaced, so sampled results are unchanged.
+            let phi = k as f64 * PI * (3.0 - 5f64.sqrt());
             [r * phi.cos(), r * phi.sin(), z]
         })
         .collect()
