@@ -90,7 +90,11 @@ def test_batch_matches_cli_jsonl(cli: str, probes: List[Path]) -> None:
     assert out.returncode == 0, out.stderr
     docs = [json.loads(line) for line in out.stdout.splitlines()]
     paths = [d["input"] for d in docs]
-    assert len(paths) >= 18
+    # MANIFEST.md: 12 single-file probes plus the Pisa cube as a folder of six
+    # faces, which the walk reports as one "faces" input (issue 10: it used to
+    # come out as six wrong angular probes, 18 lines in all).
+    assert len(paths) == 13, paths
+    assert [d["layout"] for d in docs].count("faces") == 1
     results = sh9.project_files(paths)
     assert [r.path for r in results] == paths
     for r, d in zip(results, docs):
