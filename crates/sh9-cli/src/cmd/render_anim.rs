@@ -8,8 +8,9 @@ use crate::input::EnvInput;
 use clap::{Args, ValueEnum};
 use sh9_render::dynamic::{DynamicLighting, EnvFrame, Sun};
 use sh9_render::project::GpuProjector;
-use sh9_render::{GpuScene, Lighting, RenderSettings, Renderer};
+use sh9_render::{Background, EnvMap, GpuScene, Lighting, RenderSettings, Renderer};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// What changes from frame to frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -182,10 +183,18 @@ pub fn run(
     let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
     let bar = crate::progress::bar(schedule.n as u64, "rendering", show);
     let zero = Lighting::from_coeffs(&sh9::ShCoeffs::zero()).matrices;
+    let still = s.background.clone();
     for i in 0..schedule.n {
         let f = schedule.frame(i);
         // The matrices come from the GPU; the rotation turns the background.
         s.lighting = Lighting::from_matrices(zero, f.rotation());
+        // The sun is drawn in the background too, where it lights from.
+        if let (Some(sun), Background::Environment(e)) = (f.sun, &still) {
+            let mut data = e.data.clone();
+            sun.composite(&mut data, e.width, e.height);
+            let lit = EnvMap::new(data, e.width, e.height, e.layout.clone()).map_err(fail)?;
+            s.background = Background::Environment(Arc::new(lit));
+        }
         renderer
             .draw_dynamic(&mut target, scene, s, &dynamic, &f)
             .map_err(fail)?;
@@ -194,5 +203,6 @@ pub fn run(
         bar.inc(1);
     }
     bar.finish_and_clear();
+    s.background = still;
     Ok(schedule.n)
 }
