@@ -13,7 +13,8 @@
 //!   `count >= 1`; likewise the two arrays of a sparse accessor;
 //! - a primitive's POSITION and NORMAL are `FLOAT` `VEC3`, TEXCOORD_n is
 //!   `VEC2` of `FLOAT`, `UNSIGNED_BYTE` or `UNSIGNED_SHORT`, and `indices`
-//!   is a `SCALAR` of `UNSIGNED_BYTE`, `UNSIGNED_SHORT` or `UNSIGNED_INT`.
+//!   is a `SCALAR` of `UNSIGNED_BYTE`, `UNSIGNED_SHORT` or `UNSIGNED_INT`;
+//! - an image has a `uri` or a `bufferView`, and a `mimeType` with a view.
 //!
 //! Arithmetic is in u128, so no claimed size (up to 2^64) overflows.
 
@@ -119,6 +120,20 @@ pub(crate) fn check(root: &Root) -> Result<(), String> {
         }
     }
     for (i, img) in root.images.iter().enumerate() {
+        // gltf 1.4's `Image::source` unwraps the uri when there is no
+        // buffer view, and the mimeType when there is one (image.rs:125,
+        // 128: a panic found by the coverage-guided run). glTF 2.0 5.18:
+        // an image has a `uri` or a `bufferView`, and `mimeType` with the
+        // latter.
+        match (&img.buffer_view, &img.uri, &img.mime_type) {
+            (None, None, _) => return Err(format!("image {i} has neither a uri nor a bufferView")),
+            (Some(_), _, None) => {
+                return Err(format!(
+                    "image {i} has a bufferView but no mimeType (glTF 2.0 5.18)"
+                ))
+            }
+            _ => {}
+        }
         if let Some(v) = &img.buffer_view {
             if v.value() >= root.buffer_views.len() {
                 return Err(format!(

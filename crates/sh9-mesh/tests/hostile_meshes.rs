@@ -591,3 +591,35 @@ fn repo_file(rel: &str) -> PathBuf {
         .join("../..")
         .join(rel)
 }
+
+#[test]
+fn gltf_image_without_uri_or_buffer_view_is_an_error_not_a_panic() {
+    // Found by the coverage-guided gltf target (fuzz/corpus/gltf/
+    // hostile_gltf_image_without_uri_or_buffer_view.gltf): an image whose
+    // `uri` is misspelt made gltf's Image::source unwrap None (image.rs:128);
+    // a bufferView without mimeType unwraps None on image.rs:125.
+    let dir = out_dir("hostile_image_source");
+    let tex = r#","images":[IMAGE],"textures":[{"source":0}],"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}]"#;
+    for (name, image, want) in [
+        (
+            "no_source.gltf",
+            r#"{"uriz":"x.png"}"#,
+            "image 0 has neither a uri nor a bufferView",
+        ),
+        (
+            "no_mime.gltf",
+            r#"{"bufferView":0}"#,
+            "image 0 has a bufferView but no mimeType",
+        ),
+    ] {
+        let text = gltf(
+            &triangle_uri(),
+            r#"{"mesh":0}"#,
+            "0",
+            &tex.replace("IMAGE", image),
+        );
+        let (e, msg) = load_err(&dir, name, &text, &MeshLimits::default());
+        assert!(matches!(e, MeshError::Scene { .. }), "{e:?}");
+        assert!(msg.contains(want), "{msg}");
+    }
+}
