@@ -12,5 +12,5 @@ bash scripts/check-light-build.sh
 cargo clippy --workspace --all-targets -- -D warnings
 cargo clippy -p sh9-cli --no-default-features -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps \
-  -p sh9 -p sh9-io -p sh9-export -p sh9-mesh -p sh9-render
+  -p sh9 -p sh9-io -p sh9-export -p sh9-mesh -p sh9-render -p sh9-figure
 cargo test --workspace

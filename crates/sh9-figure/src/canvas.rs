@@ -7,12 +7,16 @@ pub type Rgb = [u8; 3];
 
 /// An RGBA8 image, top row first.
 pub struct Canvas {
+    /// Width in pixels.
     pub width: usize,
+    /// Height in pixels.
     pub height: usize,
+    /// `4 * width * height` bytes, R G B A per pixel, rows top first.
     pub rgba: Vec<u8>,
 }
 
 impl Canvas {
+    /// A `width x height` canvas filled with `bg` (opaque).
     pub fn new(width: usize, height: usize, bg: Rgb) -> Self {
         let mut rgba = Vec::with_capacity(4 * width * height);
         for _ in 0..width * height {
@@ -33,6 +37,8 @@ impl Canvas {
         }
     }
 
+    /// A filled `w x h` rectangle with its top-left corner at `(x, y)`;
+    /// the part outside the canvas is dropped.
     pub fn rect(&mut self, x: usize, y: usize, w: usize, h: usize, c: Rgb) {
         for yy in y..y + h {
             for xx in x..x + w {

@@ -17,10 +17,13 @@ pub struct FitFigure<'a> {
     pub name: &'a str,
     /// The input image, `width x height` linear RGB, top row first.
     pub width: usize,
+    /// The input image's height in pixels.
     pub height: usize,
+    /// The input's pixels: `3 * width * height` floats.
     pub rgb: &'a [f32],
     /// The samples the fit used (each names its pixel).
     pub samples: &'a SampleSet,
+    /// The fitted lighting and its statistics.
     pub fit: &'a Fit,
     /// The surface's albedo per channel.
     pub albedo: [f64; 3],

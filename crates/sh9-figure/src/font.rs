@@ -4,7 +4,9 @@
 //! is seven rows, top first; bit 4 of a row is the leftmost pixel. A
 //! character the font lacks draws as `?`.
 
+/// Glyph width in pixels.
 pub const W: usize = 5;
+/// Glyph height in pixels.
 pub const H: usize = 7;
 
 #[rustfmt::skip]

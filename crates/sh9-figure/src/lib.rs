@@ -11,6 +11,8 @@
 //! ([`font`]). The front end computes the figures' data (the maps, the fit)
 //! with the core and writes the image; this crate only lays it out.
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
+#![warn(clippy::missing_errors_doc, clippy::missing_panics_doc)]
 
 mod canvas;
 mod colour;
