@@ -119,7 +119,11 @@ fn gltf_buffer_and_texture_dev_zero_and_fifo_are_refused() {
     g["buffers"][0]["uri"] = json!("pipe.bin");
     let p = write(dir.path(), "fifo.gltf", &g);
     let r = render(dir.path(), &p, &[]);
-    assert_refused(&r, &p, "'pipe.bin': a FIFO, not a regular file");
+    assert_refused(
+        &r,
+        &p,
+        "'pipe.bin': a FIFO (named pipe), not a regular file",
+    );
     // A texture in a FIFO: the image URI of a base colour texture.
     let mut g = triangle();
     g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json!({ "index": 0 });
@@ -167,7 +171,7 @@ fn mesh_that_is_a_fifo_is_refused_at_once() {
     let p = dir.path().join("in.obj");
     assert!(Command::new("mkfifo").arg(&p).status().unwrap().success());
     let r = render(dir.path(), &p, &[]);
-    assert_refused(&r, &p, "a FIFO, not a regular file");
+    assert_refused(&r, &p, "a FIFO (named pipe), not a regular file");
     assert!(r.took < Duration::from_secs(30), "{:?}", r.took);
 }
 

@@ -235,7 +235,7 @@ impl fmt::Display for IoError {
                 format!("{file}: cannot read: {}", io_reason(source, false))
             }
             IoError::NotRegular { file, kind } => {
-                format!("{file}: is a {kind}, not a regular file; sh9 reads only regular files")
+                format!("{file}: is {kind}, not a regular file; sh9 reads only regular files")
             }
             IoError::TooLarge {
                 file,

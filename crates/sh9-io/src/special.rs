@@ -9,8 +9,10 @@ use std::path::Path;
 
 use crate::IoError;
 
-/// What a non-regular, non-directory file is, in words (`None` for a regular
-/// file or a directory).
+/// What a non-regular, non-directory file is, in words with its article
+/// ("a FIFO (named pipe)"; `None` for a regular file or a directory). The one
+/// list of special kinds: the image loaders, the walk, the output checks and
+/// sh9-mesh's reference rules all word them from here.
 pub fn special_kind(ft: &FileType) -> Option<&'static str> {
     if ft.is_file() || ft.is_dir() {
         return None;
@@ -19,19 +21,19 @@ pub fn special_kind(ft: &FileType) -> Option<&'static str> {
     {
         use std::os::unix::fs::FileTypeExt;
         if ft.is_fifo() {
-            return Some("FIFO (named pipe)");
+            return Some("a FIFO (named pipe)");
         }
         if ft.is_char_device() {
-            return Some("character device");
+            return Some("a character device");
         }
         if ft.is_block_device() {
-            return Some("block device");
+            return Some("a block device");
         }
         if ft.is_socket() {
-            return Some("socket");
+            return Some("a socket");
         }
     }
-    Some("special file")
+    Some("a special file")
 }
 
 /// Opens a regular file of at most `max_bytes` bytes for reading, with its
@@ -129,7 +131,7 @@ pub fn check_output(output: &Path, inputs: &[&Path]) -> Result<(), IoError> {
         if let Some(kind) = special_kind(&m.file_type()) {
             return Err(IoError::write(
                 &file,
-                format!("is a {kind}, not a regular file; sh9 writes only regular files"),
+                format!("is {kind}, not a regular file; sh9 writes only regular files"),
             ));
         }
     }

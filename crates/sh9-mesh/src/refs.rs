@@ -30,7 +30,8 @@ pub enum Refusal {
     Absolute,
     /// It leads outside the mesh's folder (`..`, or a link).
     OutsideFolder,
-    /// Not a regular file: what it is ("a FIFO", "a character device", ...).
+    /// Not a regular file: what it is ("a FIFO (named pipe)", "a character
+    /// device", "a directory", ...).
     NotRegularFile(&'static str),
     /// It could not be found or read (the operating system's reason).
     Unreadable(String),
@@ -56,32 +57,13 @@ impl fmt::Display for Refusal {
 
 impl std::error::Error for Refusal {}
 
-/// What a file system entry is, when it is not a regular file.
+/// What a file system entry is, when it is not a regular file: a directory,
+/// or one of sh9-io's special kinds (the one list, `sh9_io::special_kind`).
 fn special_kind(meta: &std::fs::Metadata) -> Option<&'static str> {
-    let t = meta.file_type();
-    if t.is_file() {
-        return None;
-    }
-    if t.is_dir() {
+    if meta.is_dir() {
         return Some("a directory");
     }
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::FileTypeExt;
-        if t.is_fifo() {
-            return Some("a FIFO");
-        }
-        if t.is_char_device() {
-            return Some("a character device");
-        }
-        if t.is_block_device() {
-            return Some("a block device");
-        }
-        if t.is_socket() {
-            return Some("a socket");
-        }
-    }
-    Some("a special file")
+    sh9_io::special_kind(&meta.file_type())
 }
 
 /// Decodes `%XX` escapes of a glTF URI (RFC 3986); other bytes stay.

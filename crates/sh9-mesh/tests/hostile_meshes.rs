@@ -275,14 +275,14 @@ fn gltf_buffer_in_a_fifo_is_refused_without_blocking() {
         matches!(
             e,
             MeshError::Reference {
-                refusal: Refusal::NotRegularFile("a FIFO"),
+                refusal: Refusal::NotRegularFile("a FIFO (named pipe)"),
                 ..
             }
         ),
         "{e:?}"
     );
     assert!(
-        msg.contains("refers to 'pipe.bin': a FIFO, not a regular file"),
+        msg.contains("refers to 'pipe.bin': a FIFO (named pipe), not a regular file"),
         "{msg}"
     );
 }
@@ -327,7 +327,7 @@ fn gltf_texture_uri_dev_zero_and_fifo_are_refused() {
         matches!(
             e,
             MeshError::Reference {
-                refusal: Refusal::NotRegularFile("a FIFO"),
+                refusal: Refusal::NotRegularFile("a FIFO (named pipe)"),
                 ..
             }
         ),
@@ -456,7 +456,7 @@ fn obj_mtllib_and_map_kd_in_fifos_are_refused_without_blocking() {
         matches!(
             e,
             MeshError::Reference {
-                refusal: Refusal::NotRegularFile("a FIFO"),
+                refusal: Refusal::NotRegularFile("a FIFO (named pipe)"),
                 ..
             }
         ),
@@ -472,7 +472,7 @@ fn obj_mtllib_and_map_kd_in_fifos_are_refused_without_blocking() {
         matches!(
             e,
             MeshError::Reference {
-                refusal: Refusal::NotRegularFile("a FIFO"),
+                refusal: Refusal::NotRegularFile("a FIFO (named pipe)"),
                 ..
             }
         ),
@@ -507,7 +507,11 @@ fn mesh_file_that_is_a_fifo_is_refused_without_blocking() {
     for name in ["in.obj", "in.gltf", "in.glb"] {
         let p = fifo(&dir, name);
         let e = within(30, move || load_scene(&p, None).unwrap_err());
-        assert!(e.to_string().contains("a FIFO, not a regular file"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("a FIFO (named pipe), not a regular file"),
+            "{e}"
+        );
     }
 }
 
