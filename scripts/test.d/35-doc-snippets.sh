@@ -9,7 +9,9 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 . "$HOME/.cargo/env" 2>/dev/null || true
 SH9="$(bash scripts/debug-bin.sh)"
-PY="${SH9_DOC_PYTHON:-.venv/bin/python}"
+# Absolute: the blocks run in a scratch folder, where a relative path to the
+# venv would not resolve.
+PY="${SH9_DOC_PYTHON:-$PWD/.venv/bin/python}"
 if ! "$PY" -c 'import sh9, numpy' >/dev/null 2>&1; then
   echo "35-doc-snippets: $PY cannot import sh9 and numpy; run scripts/setup.d/20-python.sh" >&2
   exit 1
