@@ -77,15 +77,69 @@ pub fn load_cube_faces_with(
             detail: format!("a cube map needs 6 faces, got {}", paths.len()),
         });
     }
-    let face_limits = Limits {
-        max_pixels: limits.max_pixels / 6,
-    };
-    let mut warnings = Vec::new();
+    let mut faces = FaceReader::new(paths.to_vec(), limits);
     let mut data = Vec::new();
-    let mut first: Option<(&PathBuf, usize)> = None;
-    for p in paths {
-        let loaded = load_with(p, face_limits)?;
-        warnings.extend(loaded.warnings);
+    while let Some(face) = faces.next_face()? {
+        if data.is_empty() {
+            data.reserve_exact(6 * face.data.len());
+        }
+        data.extend_from_slice(&face.data);
+    }
+    let f = faces.size().unwrap_or(0);
+    Ok((
+        Image {
+            width: f,
+            height: 6 * f,
+            data,
+        },
+        faces.notes,
+    ))
+}
+
+/// Six face files decoded one at a time, in order, each checked against
+/// the first (square, one size): [`load_cube_faces_with`] stacks them and
+/// the streaming load ([`crate::env::stream_env`]) hands each on as it
+/// comes, so both fail on the same face with the same message.
+pub(crate) struct FaceReader {
+    paths: Vec<PathBuf>,
+    limits: Limits,
+    next: usize,
+    /// The first face's index and size.
+    first: Option<(usize, usize)>,
+    /// The decoders' notes so far, face by face.
+    pub notes: Vec<String>,
+}
+
+impl FaceReader {
+    /// `paths` holds six faces (checked by the caller); `limits` is for the
+    /// stacked image, so each face may have a sixth of its pixels.
+    pub fn new(paths: Vec<PathBuf>, limits: Limits) -> Self {
+        let face_limits = Limits {
+            max_pixels: limits.max_pixels / 6,
+        };
+        FaceReader {
+            paths,
+            limits: face_limits,
+            next: 0,
+            first: None,
+            notes: Vec::new(),
+        }
+    }
+
+    /// The face size, once the first face is decoded.
+    pub fn size(&self) -> Option<usize> {
+        self.first.map(|(_, f)| f)
+    }
+
+    /// Decodes the next face; `None` after the last.
+    pub fn next_face(&mut self) -> Result<Option<Image>, IoError> {
+        let i = self.next;
+        let Some(p) = self.paths.get(i) else {
+            return Ok(None);
+        };
+        self.next += 1;
+        let loaded = load_with(p, self.limits)?;
+        self.notes.extend(loaded.warnings);
         let img = loaded.image;
         let bad = |detail: String| IoError::Dimensions {
             file: p.display().to_string(),
@@ -97,30 +151,18 @@ pub fn load_cube_faces_with(
                 img.width, img.height
             )));
         }
-        match first {
-            None => {
-                first = Some((p, img.width));
-                data.reserve_exact(6 * img.data.len());
-            }
-            Some((p0, f)) if img.width != f => {
+        match self.first {
+            None => self.first = Some((i, img.width)),
+            Some((i0, f)) if img.width != f => {
                 return Err(bad(format!(
                     "cube face is {}x{} but {} is {f}x{f}; all six faces must have one size",
                     img.width,
                     img.height,
-                    p0.display()
+                    self.paths[i0].display()
                 )))
             }
             Some(_) => {}
         }
-        data.extend_from_slice(&img.data);
+        Ok(Some(img))
     }
-    let f = first.map_or(0, |(_, f)| f);
-    Ok((
-        Image {
-            width: f,
-            height: 6 * f,
-            data,
-        },
-        warnings,
-    ))
 }

@@ -13,6 +13,7 @@ use std::io::Read;
 use std::path::Path;
 
 use crate::hdr::{self, Header};
+use crate::rows::RowSource;
 use crate::validate::{check_dimensions, Limits};
 use crate::{Format, IoError};
 
@@ -83,14 +84,6 @@ impl HdrRows {
         Ok(Some(rows))
     }
 
-    pub fn width(&self) -> usize {
-        self.header.width
-    }
-
-    pub fn height(&self) -> usize {
-        self.header.height
-    }
-
     /// Reads until `need` bytes are buffered from `pos` or the file ends.
     fn fill(&mut self, need: usize) -> Result<(), IoError> {
         if self.pos > 0 && self.buf.len() - self.pos < need {
@@ -146,16 +139,16 @@ impl HdrRows {
             }
         }
     }
+}
 
-    /// Decodes up to `max_rows` more scanlines into `out` (resized), top row
-    /// first, as the whole decoder leaves them (flipped, EXPOSURE divided
-    /// out); returns the image row of the piece's first row and the count,
-    /// `None` after the last scanline.
-    pub fn next_rows(
-        &mut self,
-        max_rows: usize,
-        out: &mut Vec<f32>,
-    ) -> Result<Option<(usize, usize)>, IoError> {
+impl RowSource for HdrRows {
+    fn size(&self) -> (usize, usize) {
+        (self.header.width, self.header.height)
+    }
+
+    /// Scanlines as the whole decoder leaves them (flipped, EXPOSURE
+    /// divided out).
+    fn next_rows(&mut self, max_rows: usize, out: &mut Vec<f32>) -> Result<Option<usize>, IoError> {
         let (w, h) = (self.header.width, self.header.height);
         let k = max_rows.min(h - self.done);
         if k == 0 {
@@ -180,12 +173,12 @@ impl HdrRows {
         } else {
             first
         };
-        Ok(Some((y0, k)))
+        Ok(Some(y0))
     }
 
     /// After the last scanline: the notes the whole decoder gives (trailing
     /// bytes, then the EXPOSURE), or its error for the EXPOSURE.
-    pub fn finish(mut self) -> Result<Vec<String>, IoError> {
+    fn finish(mut self: Box<Self>) -> Result<Vec<String>, IoError> {
         let mut rest = (self.buf.len() - self.pos) as u64;
         if !self.eof {
             let more = std::io::copy(

@@ -39,6 +39,10 @@ mod ldr;
 #[cfg(not(feature = "ldr"))]
 #[path = "ldr_off.rs"]
 mod ldr;
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+mod pfm_stream;
+#[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]
+mod rows;
 // The stand-ins are tested in every build (their tests call two of their
 // functions each; the others have the same one-line body).
 #[cfg(all(test, feature = "exr"))]

@@ -15,13 +15,41 @@ use crate::{Format, Image, IoError};
 /// a stray newline; more means the header and the data disagree.
 const TRAILING_SLACK: usize = 16;
 
-pub(crate) fn decode(
+/// What a PFM header says, checked against the file's length.
+#[derive(Clone, Debug)]
+pub(crate) struct Header {
+    pub width: usize,
+    pub height: usize,
+    /// 3 for `PF`, 1 for `Pf`.
+    pub channels: usize,
+    /// Byte order of the floats.
+    pub little: bool,
+    /// Where the pixels start (after a tolerated CRLF).
+    pub data_start: usize,
+    /// The header's notes (scale magnitude, trailing bytes).
+    pub notes: Vec<String>,
+}
+
+impl Header {
+    /// Bytes of one stored row.
+    pub fn row_bytes(&self) -> usize {
+        self.width * self.channels * 4
+    }
+}
+
+/// Parses the header at the start of `bytes`, a file of `file_len` bytes
+/// (`bytes` may be only its beginning, as long as it holds the header and
+/// the byte after it), and checks the pixel data's length against it: the
+/// checks [`decode`] makes before reading a pixel, so the streaming
+/// reader ([`crate::pfm_stream`]) fails the same way.
+pub(crate) fn parse_header(
     bytes: &[u8],
+    file_len: usize,
     file: &str,
     limits: Limits,
-) -> Result<(Image, Vec<String>), IoError> {
+) -> Result<Header, IoError> {
     let fmt = Format::Pfm;
-    let mut warnings = Vec::new();
+    let mut notes = Vec::new();
     let channels = match bytes.get(..2) {
         Some(b"PF") => 3usize,
         Some(b"Pf") => 1usize,
@@ -72,7 +100,7 @@ pub(crate) fn decode(
     check_dimensions(file, w, h, limits)?;
     let little = scale < 0.0;
     if scale.abs() != 1.0 {
-        warnings.push(format!(
+        notes.push(format!(
             "{file}: ignored the PFM scale magnitude {} (only its sign, the byte order, is used)",
             scale.abs()
         ));
@@ -82,13 +110,14 @@ pub(crate) fn decode(
     p += 1;
     let row_bytes = w * channels * 4;
     let expected = row_bytes * h;
-    let mut data = &bytes[p..];
+    let mut data_len = file_len - p;
     // Tolerate a CRLF header written on Windows when the size proves it.
-    if sep == b'\r' && data.len() == expected + 1 && data.first() == Some(&b'\n') {
-        data = &data[1..];
+    if sep == b'\r' && data_len == expected + 1 && bytes.get(p) == Some(&b'\n') {
+        p += 1;
+        data_len -= 1;
     }
-    if data.len() < expected {
-        let full_rows = data.len() / row_bytes;
+    if data_len < expected {
+        let full_rows = data_len / row_bytes;
         return Err(IoError::truncated(
             file,
             fmt,
@@ -98,19 +127,30 @@ pub(crate) fn decode(
             ),
         ));
     }
-    let extra = data.len() - expected;
+    let extra = data_len - expected;
     if extra > TRAILING_SLACK {
         return Err(IoError::dimensions(
             file,
             format!(
-                "header says {w}x{h} ({expected} bytes of pixels) but the file holds {} bytes after the header",
-                data.len()
+                "header says {w}x{h} ({expected} bytes of pixels) but the file holds {data_len} bytes after the header"
             ),
         ));
     } else if extra > 0 {
-        warnings.push(format!("{file}: ignored {extra} bytes after the pixels"));
+        notes.push(format!("{file}: ignored {extra} bytes after the pixels"));
     }
-    let mut out = vec![0.0f32; w * h * 3];
+    Ok(Header {
+        width: w,
+        height: h,
+        channels,
+        little,
+        data_start: p,
+        notes,
+    })
+}
+
+/// One stored row (`width * channels` floats) as linear RGB.
+pub(crate) fn decode_row(header: &Header, src: &[u8], dst: &mut [f32]) {
+    let little = header.little;
     let read = |b: &[u8]| {
         let a = [b[0], b[1], b[2], b[3]];
         if little {
@@ -119,18 +159,33 @@ pub(crate) fn decode(
             f32::from_be_bytes(a)
         }
     };
+    if header.channels == 3 {
+        for (d, s) in dst.iter_mut().zip(src.chunks_exact(4)) {
+            *d = read(s);
+        }
+    } else {
+        for (d, s) in dst.chunks_exact_mut(3).zip(src.chunks_exact(4)) {
+            d.fill(read(s));
+        }
+    }
+}
+
+pub(crate) fn decode(
+    bytes: &[u8],
+    file: &str,
+    limits: Limits,
+) -> Result<(Image, Vec<String>), IoError> {
+    let header = parse_header(bytes, bytes.len(), file, limits)?;
+    let (w, h, row_bytes) = (header.width, header.height, header.row_bytes());
+    let data = &bytes[header.data_start..];
+    let mut out = vec![0.0f32; w * h * 3];
     for (y, dst) in out.chunks_exact_mut(w * 3).enumerate() {
         let stored = h - 1 - y;
-        let src = &data[stored * row_bytes..(stored + 1) * row_bytes];
-        if channels == 3 {
-            for (d, s) in dst.iter_mut().zip(src.chunks_exact(4)) {
-                *d = read(s);
-            }
-        } else {
-            for (d, s) in dst.chunks_exact_mut(3).zip(src.chunks_exact(4)) {
-                d.fill(read(s));
-            }
-        }
+        decode_row(
+            &header,
+            &data[stored * row_bytes..(stored + 1) * row_bytes],
+            dst,
+        );
     }
     Ok((
         Image {
@@ -138,7 +193,7 @@ pub(crate) fn decode(
             height: h,
             data: out,
         },
-        warnings,
+        header.notes,
     ))
 }
 

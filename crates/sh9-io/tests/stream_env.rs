@@ -130,14 +130,182 @@ fn errors_are_load_envs() {
     }
 }
 
+/// A PFM file by hand: `PF`/`Pf`, the scale, the header's last byte(s)
+/// and trailing bytes; rows bottom to top, values that vary by row and
+/// column (so a row in the wrong place changes the coefficients).
+fn pfm(w: usize, h: usize, grey: bool, scale: &str, sep: &str, trailing: &[u8]) -> Vec<u8> {
+    let sig = if grey { "Pf" } else { "PF" };
+    let mut b = format!("{sig}\n{w} {h}\n{scale}{sep}").into_bytes();
+    let little = scale.starts_with('-');
+    for stored in 0..h {
+        for x in 0..w {
+            for c in 0..if grey { 1 } else { 3 } {
+                let v = (1 + x * 3 + c) as f32 * 0.01 + stored as f32 * 0.5;
+                b.extend_from_slice(&if little {
+                    v.to_le_bytes()
+                } else {
+                    v.to_be_bytes()
+                });
+            }
+        }
+    }
+    b.extend_from_slice(trailing);
+    b
+}
+
+#[test]
+fn pfm_files_stream_to_the_whole_image_bits() {
+    let s = Scratch::new("stream-pfm");
+    for (w, h, grey, scale, sep, trailing, name) in [
+        (32, 16, false, "-1.0", "\n", &b""[..], "a.pfm"),
+        (200, 100, false, "-1.0", "\n", &b""[..], "blocks.pfm"), // 64 + 36 rows
+        (400, 200, true, "1.0", "\n", &b"\n"[..], "grey_be.pfm"), // big-endian, grey, note
+        (40, 20, false, "-2.5", "\r\n", &b""[..], "crlf.pfm"),   // scale note, CRLF
+        (37, 37, false, "-1", "\n", &b""[..], "sq.hdr"),         // extension note, angular
+    ] {
+        let f = s.path(name);
+        std::fs::write(&f, pfm(w, h, grey, scale, sep, trailing)).unwrap();
+        same_as_load_env(&f, &LoadOptions::default(), true);
+    }
+    // Sanitize and an exposure through the streamed rows too.
+    let f = s.path("nan.pfm");
+    let mut b = pfm(200, 100, false, "-1.0", "\n", b"");
+    let at = b.len() - 4 * 3 * 150; // a pixel near the top (stored last)
+    b[at..at + 4].copy_from_slice(&f32::NAN.to_le_bytes());
+    b[at + 12..at + 16].copy_from_slice(&(-2.0f32).to_le_bytes());
+    std::fs::write(&f, &b).unwrap();
+    let opts = LoadOptions {
+        pixels: sh9_io::PixelPolicy::Sanitize,
+        exposure: 3.0,
+        ..Default::default()
+    };
+    same_as_load_env(&f, &opts, true);
+}
+
+#[test]
+fn pfm_errors_are_load_envs() {
+    let s = Scratch::new("stream-pfm-err");
+    let good = pfm(200, 100, false, "-1.0", "\n", b"");
+    let mut cut = good.clone();
+    cut.truncate(good.len() - 7);
+    let mut nan = good.clone();
+    nan[20..24].copy_from_slice(&f32::INFINITY.to_le_bytes());
+    let mut huge = LoadOptions::default();
+    huge.limits.max_pixels = 100;
+    for (name, bytes, opts) in [
+        ("cut.pfm", cut, LoadOptions::default()),
+        (
+            "long.pfm",
+            [&good[..], &[0u8; 40]].concat(),
+            LoadOptions::default(),
+        ),
+        (
+            "zero.pfm",
+            b"PF\n200 100\n0\n".to_vec(),
+            LoadOptions::default(),
+        ),
+        ("head.pfm", b"PF\n200 10".to_vec(), LoadOptions::default()),
+        ("inf.pfm", nan, LoadOptions::default()), // refused after the stream
+        ("big.pfm", good.clone(), huge),
+        (
+            "odd.pfm",
+            pfm(30, 20, false, "-1", "\n", b""),
+            LoadOptions::default(),
+        ),
+    ] {
+        let f = s.path(name);
+        std::fs::write(&f, bytes).unwrap();
+        let Err(want) = load_env(Source::Path(&f), &opts).map(|_| ()) else {
+            panic!("{name}: load_env accepted it");
+        };
+        let got = streamed(&f, &opts).unwrap_err();
+        assert_eq!(got, want.to_string(), "{name}");
+    }
+}
+
+/// The streamed projection and notes of six faces, against load_env's.
+fn faces_same_as_load_env(source: Source<'_>) {
+    let whole = load_env(source, &LoadOptions::default()).unwrap();
+    let view =
+        sh9::ImageView::new(whole.image.width, whole.image.height, &whole.image.data).unwrap();
+    let want = project_detailed(&view, &whole.layout).unwrap();
+    let mut proj: Option<StreamProjector> = None;
+    let mut blocks = 0;
+    let env = stream_env(source, &LoadOptions::default(), &mut |layout, y0, rows| {
+        blocks += 1;
+        let p = proj.get_or_insert_with(|| StreamProjector::new(layout.clone()));
+        p.feed(y0, rows).unwrap();
+    })
+    .unwrap();
+    assert!(env.streamed);
+    assert!(blocks >= 6, "{blocks} blocks");
+    assert_eq!(env.name, whole.name);
+    assert_eq!(env.warnings, whole.warnings);
+    let got = proj.unwrap().finish().unwrap();
+    assert_eq!(got.coeffs.c, want.coeffs.c);
+    assert_eq!(got.solid_angle_sum, want.solid_angle_sum);
+}
+
+#[test]
+fn faces_stream_one_face_at_a_time_to_the_whole_image_bits() {
+    let dir = probes_dir().join("cube/pisa");
+    faces_same_as_load_env(Source::Path(&dir));
+    let files = sh9_io::find_cube_faces(&dir).unwrap();
+    faces_same_as_load_env(Source::Faces(&files));
+}
+
+#[test]
+fn face_errors_are_load_envs() {
+    let s = Scratch::new("stream-faces-err");
+    let face = |n: usize| {
+        sh9_io::encode(
+            &common::test_image(n, n),
+            sh9_io::Format::Pfm,
+            &Default::default(),
+            "t",
+        )
+        .unwrap()
+    };
+    let names = ["px", "nx", "py", "ny", "pz", "nz"];
+    let mut files: Vec<_> = names.iter().map(|n| s.path(&format!("{n}.pfm"))).collect();
+    for (i, f) in files.iter().enumerate() {
+        // The fifth face has another size.
+        std::fs::write(f, face(if i == 4 { 8 } else { 16 })).unwrap();
+    }
+    let opts = LoadOptions::default();
+    let want = load_env(Source::Faces(&files), &opts)
+        .unwrap_err()
+        .to_string();
+    assert!(want.contains("one size"), "{want}");
+    let got = stream_env(Source::Faces(&files), &opts, &mut |_, _, _| {}).unwrap_err();
+    assert_eq!(got.to_string(), want);
+    // A layout asked for that six faces cannot be: load_env's error.
+    std::fs::write(&files[4], face(16)).unwrap();
+    let latlong = LoadOptions {
+        layout: Some(sh9::layout::LayoutKind::LatLong),
+        ..Default::default()
+    };
+    let want = load_env(Source::Faces(&files), &latlong)
+        .unwrap_err()
+        .to_string();
+    let got = stream_env(Source::Faces(&files), &latlong, &mut |_, _, _| {}).unwrap_err();
+    assert_eq!(got.to_string(), want);
+    files.truncate(5);
+    let want = load_env(Source::Faces(&files), &opts)
+        .unwrap_err()
+        .to_string();
+    let got = stream_env(Source::Faces(&files), &opts, &mut |_, _, _| {}).unwrap_err();
+    assert_eq!(got.to_string(), want);
+}
+
 #[test]
 fn other_formats_fall_back_to_one_block() {
-    let s = Scratch::new("stream-pfm");
+    let s = Scratch::new("stream-png");
     let img = common::test_image(32, 16);
-    let f = s.path("m.pfm");
+    let f = s.path("m.png");
     std::fs::write(
         &f,
-        sh9_io::encode(&img, sh9_io::Format::Pfm, &Default::default(), "t").unwrap(),
+        sh9_io::encode(&img, sh9_io::Format::Png, &Default::default(), "t").unwrap(),
     )
     .unwrap();
     same_as_load_env(&f, &LoadOptions::default(), false);

@@ -1,10 +1,13 @@
 //! [`stream_env`]: [`super::load_env`] for a consumer of row blocks.
 
-use sh9::layout::EnvLayout;
+use std::path::{Path, PathBuf};
+
+use sh9::layout::{EnvLayout, LayoutKind};
 
 use super::policy::RowPolicy;
 use super::{check_exposure, load_env, resolve_layout, LoadError, LoadOptions, Source, Warning};
-use crate::hdr_stream::HdrRows;
+use crate::rows::{self, FaceRows, RowSource};
+use crate::validate::Limits;
 use crate::{Format, IoError};
 
 /// Rows per block handed to the consumer (4 of the projection's fixed
@@ -26,19 +29,24 @@ pub struct StreamedEnv {
     pub layout: EnvLayout,
     /// The notes [`load_env`] gives for the same source.
     pub warnings: Vec<Warning>,
-    /// Whether the rows came a block at a time (Radiance HDR files) or as
-    /// one block after a whole decode (every other source).
+    /// Whether the rows came a block at a time (Radiance HDR, PFM,
+    /// scanline OpenEXR, six faces) or as one block after a whole decode
+    /// (every other source).
     pub streamed: bool,
 }
 
 /// Loads a map exactly as [`load_env`] does (decode, pixel policy, exposure,
 /// layout) and hands its rows to `rows(layout, y0, data)`, `data` being
 /// whole rows of linear RGB from row `y0` on, each row once, top row first
-/// within a block; blocks of a file stored bottom-up come bottom block
-/// first. A Radiance HDR file is decoded [`STREAM_ROWS`] rows at a time,
-/// so memory stays a few blocks whatever the map's size; other sources
-/// (EXR, PFM, PNG/JPEG, faces, bytes) are decoded whole and handed over as
-/// one block. When it returns an error, rows handed over so far are void.
+/// within a block; blocks may come in any order (a PFM file, stored
+/// bottom-up, gives its bottom block first). Radiance HDR, PFM and
+/// single-part scanline OpenEXR files are decoded [`STREAM_ROWS`] rows at a
+/// time (an OpenEXR chunk at a time) and six faces one face at a time, on
+/// a thread of their own a block or two ahead of the consumer, so memory
+/// stays a few blocks whatever the map's size; other sources (tiled or
+/// multi-part EXR, PNG/JPEG, bytes, the embedded map) are decoded whole and
+/// handed over as one block. When it returns an error, rows handed over so
+/// far are void.
 ///
 /// # Errors
 /// The [`LoadError`] [`load_env`] gives for the same source and options.
@@ -48,18 +56,12 @@ pub fn stream_env(
     rows: &mut dyn FnMut(&EnvLayout, usize, &[f32]),
 ) -> Result<StreamedEnv, LoadError> {
     check_exposure(opts.exposure)?;
-    if let Source::Path(path) = source {
-        if !path.is_dir() {
-            let name = path.display().to_string();
-            if let Some(hdr) = HdrRows::open(path, &name, opts.limits)? {
-                // A layout the size does not fit is reported after the
-                // decode and the policy, as load_env does: load whole.
-                if let Ok(layout) =
-                    resolve_layout(&name, opts.layout, None, hdr.width(), hdr.height())
-                {
-                    return stream_hdr(hdr, name, layout, opts, rows);
-                }
-            }
+    if let Some(open) = open_rows(source, opts.limits)? {
+        let (w, h) = open.source.size();
+        // A layout the size does not fit is reported after the decode and
+        // the policy, as load_env does: load whole.
+        if let Ok(layout) = resolve_layout(&open.name, opts.layout, open.forced, w, h) {
+            return stream_rows(open, layout, opts, rows);
         }
     }
     let env = load_env(source, opts)?;
@@ -75,29 +77,80 @@ pub fn stream_env(
     })
 }
 
-fn stream_hdr(
-    mut hdr: HdrRows,
+/// A source opened for streaming, named as [`super::decode`] names it.
+struct OpenRows {
     name: String,
+    format: Option<Format>,
+    forced: Option<LayoutKind>,
+    source: Box<dyn RowSource>,
+}
+
+/// The row source for `source`, or `None` when it is decoded whole.
+fn open_rows(source: Source<'_>, limits: Limits) -> Result<Option<OpenRows>, LoadError> {
+    let faces = |name: String, paths: Vec<PathBuf>| -> Result<Option<OpenRows>, LoadError> {
+        if paths.len() != 6 {
+            return Ok(None);
+        }
+        Ok(Some(OpenRows {
+            name,
+            format: None,
+            forced: Some(LayoutKind::Faces),
+            source: Box::new(FaceRows::open(paths, limits)?),
+        }))
+    };
+    match source {
+        Source::Path(p) if p.is_dir() => faces(p.display().to_string(), crate::find_cube_faces(p)?),
+        Source::Path(p) => {
+            let name = p.display().to_string();
+            Ok(
+                rows::open_file(p, &name, limits)?.map(|(format, source)| OpenRows {
+                    name,
+                    format: Some(format),
+                    forced: None,
+                    source,
+                }),
+            )
+        }
+        Source::Faces(paths) => {
+            let dir = paths
+                .first()
+                .and_then(|f| f.parent())
+                .unwrap_or(Path::new("."));
+            faces(format!("faces:{}", dir.display()), paths.to_vec())
+        }
+        _ => Ok(None),
+    }
+}
+
+fn stream_rows(
+    open: OpenRows,
     layout: EnvLayout,
     opts: &LoadOptions,
     rows: &mut dyn FnMut(&EnvLayout, usize, &[f32]),
 ) -> Result<StreamedEnv, LoadError> {
-    let (width, height) = (hdr.width(), hdr.height());
+    let OpenRows {
+        name,
+        format,
+        source: mut src,
+        ..
+    } = open;
+    let (width, height) = src.size();
     let mut policy = RowPolicy::new(opts.pixels, opts.exposure, width);
     // Decoding runs on its own thread, a block or two ahead of the policy
-    // and the consumer (the projection), so the two overlap; blocks come
-    // in file order and an error ends the stream.
+    // and the consumer (the projection), so the two overlap; at most four
+    // blocks are alive (one decoding, two queued, one consumed); an error
+    // ends the stream.
     let (send, recv) = std::sync::mpsc::sync_channel::<Result<(usize, Vec<f32>), IoError>>(2);
     let finished = std::thread::scope(|scope| {
         let decoder = scope.spawn(move || loop {
             let mut block = Vec::new();
-            match hdr.next_rows(STREAM_ROWS, &mut block) {
-                Ok(Some((y0, _))) => {
+            match src.next_rows(STREAM_ROWS, &mut block) {
+                Ok(Some(y0)) => {
                     if send.send(Ok((y0, block))).is_err() {
                         return None;
                     }
                 }
-                Ok(None) => return Some(hdr),
+                Ok(None) => return Some(src),
                 Err(e) => {
                     let _ = send.send(Err(e));
                     return None;
@@ -111,14 +164,15 @@ fn stream_hdr(
         }
         Ok::<_, IoError>(decoder.join().ok().flatten())
     })?;
-    let Some(hdr) = finished else {
-        return Err(IoError::corrupt(&name, Format::Hdr, "the decoder stopped early").into());
+    let Some(src) = finished else {
+        let fmt = format.unwrap_or(Format::Hdr);
+        return Err(IoError::corrupt(&name, fmt, "the decoder stopped early").into());
     };
-    let mut warnings: Vec<Warning> = hdr.finish()?.into_iter().map(Warning::Decoder).collect();
+    let mut warnings: Vec<Warning> = src.finish()?.into_iter().map(Warning::Decoder).collect();
     policy.finish(&name, &mut warnings)?;
     Ok(StreamedEnv {
         name,
-        format: Some(Format::Hdr),
+        format,
         width,
         height,
         layout,
