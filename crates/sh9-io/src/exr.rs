@@ -17,7 +17,7 @@ use std::result::Result;
 use crate::validate::{check_dimensions, Limits};
 use crate::{Format, Image, IoError};
 
-fn map_err(file: &str, e: exr::error::Error) -> IoError {
+pub(crate) fn map_err(file: &str, e: exr::error::Error) -> IoError {
     let fmt = Format::Exr;
     match e {
         exr::error::Error::Invalid(m) if m.contains("missing bytes") => {
@@ -55,29 +55,15 @@ pub(crate) fn decode(
     check_dimensions(file, w, h, limits)?;
     let list = &layer.channel_data.list;
 
-    let find = |name: &str| {
-        let suffix = format!(".{name}");
-        list.iter()
-            .find(|c| c.name.to_string() == name)
-            .or_else(|| list.iter().find(|c| c.name.to_string().ends_with(&suffix)))
-    };
+    let names: Vec<String> = list.iter().map(|c| c.name.to_string()).collect();
     let mut warnings = Vec::new();
-    let sources: [&AnyChannel<FlatSamples>; 3] = match (find("R"), find("G"), find("B"), find("Y"))
-    {
-        (Some(r), Some(g), Some(b), _) => [r, g, b],
-        (_, _, _, Some(y)) => {
-            warnings.push(format!("{file}: grey (Y-only) OpenEXR, replicated to RGB"));
-            [y, y, y]
-        }
-        _ => {
-            let names: Vec<String> = list.iter().map(|c| c.name.to_string()).collect();
-            return Err(IoError::unsupported(
-                file,
-                fmt,
-                format!("no R, G, B or Y channels (found: {})", names.join(", ")),
-            ));
-        }
+    let Some((picked, grey)) = pick_channels(&names) else {
+        return Err(no_colour(file, &names));
     };
+    if grey {
+        warnings.push(grey_note(file));
+    }
+    let sources = picked.map(|i| &list[i]);
     let n = w * h;
     let mut data = vec![0.0f32; n * 3];
     for (c, ch) in sources.iter().enumerate() {
@@ -112,6 +98,37 @@ pub(crate) fn decode(
     ))
 }
 
+/// The channels that give R, G, B (indices into `names`, the channel
+/// list): `R`, `G`, `B`, else layer-prefixed ones (`diffuse.R`), else a lone
+/// `Y` for all three (then `true`: grey).
+pub(crate) fn pick_channels(names: &[String]) -> Option<([usize; 3], bool)> {
+    let find = |name: &str| {
+        let suffix = format!(".{name}");
+        names
+            .iter()
+            .position(|c| c == name)
+            .or_else(|| names.iter().position(|c| c.ends_with(&suffix)))
+    };
+    match (find("R"), find("G"), find("B"), find("Y")) {
+        (Some(r), Some(g), Some(b), _) => Some(([r, g, b], false)),
+        (_, _, _, Some(y)) => Some(([y, y, y], true)),
+        _ => None,
+    }
+}
+
+/// The note for a grey file.
+pub(crate) fn grey_note(file: &str) -> String {
+    format!("{file}: grey (Y-only) OpenEXR, replicated to RGB")
+}
+
+fn no_colour(file: &str, names: &[String]) -> IoError {
+    IoError::unsupported(
+        file,
+        Format::Exr,
+        format!("no R, G, B or Y channels (found: {})", names.join(", ")),
+    )
+}
+
 /// Checks every header's claimed size before the crate allocates anything
 /// for it (a 3.9 KB file may claim 16777216x16): each non-deep layer's data
 /// window against the pixel limit, and the samples the crate will hold for
@@ -120,8 +137,17 @@ pub(crate) fn decode(
 fn check_headers(bytes: &[u8], file: &str, limits: Limits) -> Result<(), IoError> {
     let meta =
         MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(|e| map_err(file, e))?;
+    check_layer_sizes(&meta.headers, file, limits)
+}
+
+/// [`check_headers`] on headers already read.
+pub(crate) fn check_layer_sizes(
+    headers: &[exr::meta::header::Header],
+    file: &str,
+    limits: Limits,
+) -> Result<(), IoError> {
     let mut any = false;
-    for h in meta.headers.iter().filter(|h| !h.deep) {
+    for h in headers.iter().filter(|h| !h.deep) {
         any = true;
         let (w, hh) = (h.layer_size.0, h.layer_size.1);
         check_dimensions(file, w, hh, limits)?;

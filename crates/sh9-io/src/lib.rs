@@ -29,6 +29,11 @@ mod exr;
 #[cfg(not(feature = "exr"))]
 #[path = "exr_off.rs"]
 mod exr;
+#[cfg(all(
+    feature = "exr",
+    not(all(target_arch = "wasm32", target_os = "unknown"))
+))]
+mod exr_stream;
 mod format;
 mod hdr;
 #[cfg(not(all(target_arch = "wasm32", target_os = "unknown")))]

@@ -68,6 +68,11 @@ pub(crate) fn open_file(
             Some(rows) => Box::new(rows),
             None => return Ok(None),
         },
+        #[cfg(feature = "exr")]
+        Format::Exr => match crate::exr_stream::ExrRows::open(path, name, limits)? {
+            Some(rows) => Box::new(rows),
+            None => return Ok(None),
+        },
         _ => return Ok(None),
     };
     Ok(Some((format, source)))

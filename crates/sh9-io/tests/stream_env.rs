@@ -310,3 +310,161 @@ fn other_formats_fall_back_to_one_block() {
     .unwrap();
     same_as_load_env(&f, &LoadOptions::default(), false);
 }
+
+/// Scanline OpenEXR files stream a chunk at a time; tiled ones fall back.
+#[cfg(feature = "exr")]
+mod exr_files {
+    use super::*;
+    use exr::prelude::*;
+
+    /// A file with the given channels (`kind` picks the sample type) and
+    /// encoding; each channel's values vary by row and column.
+    fn exr_file(names: &[&str], w: usize, h: usize, half: bool, enc: Encoding) -> Vec<u8> {
+        let n = w * h;
+        let value =
+            |c: usize, i: usize| 0.01 + (i % w) as f32 * 0.03 + (i / w) as f32 * (0.7 + c as f32);
+        let list = names
+            .iter()
+            .enumerate()
+            .map(|(c, name)| {
+                let samples = if half {
+                    FlatSamples::F16((0..n).map(|i| f16::from_f32(value(c, i))).collect())
+                } else {
+                    FlatSamples::F32((0..n).map(|i| value(c, i)).collect())
+                };
+                AnyChannel::new(*name, samples)
+            })
+            .collect();
+        let channels = AnyChannels::sort(SmallVec::from_vec(list));
+        let layer = Layer::new((w, h), LayerAttributes::named("main"), enc, channels);
+        let mut out = std::io::Cursor::new(Vec::new());
+        exr::image::Image::from_layer(layer)
+            .write()
+            .non_parallel()
+            .to_buffered(&mut out)
+            .unwrap();
+        out.into_inner()
+    }
+
+    fn enc(compression: Compression, line_order: LineOrder) -> Encoding {
+        Encoding {
+            compression,
+            blocks: Blocks::ScanLines,
+            line_order,
+        }
+    }
+
+    #[test]
+    fn scanline_exr_streams_to_the_whole_image_bits() {
+        let s = Scratch::new("stream-exr");
+        for (name, bytes) in [
+            // sh9's own writer: f32, ZIP (16-line chunks).
+            (
+                "zip.exr",
+                sh9_io::encode(
+                    &common::test_image(200, 100),
+                    sh9_io::Format::Exr,
+                    &Default::default(),
+                    "t",
+                )
+                .unwrap(),
+            ),
+            // Half RGBA, one line a chunk, bottom chunk first; mislabelled.
+            (
+                "rgba.hdr",
+                exr_file(
+                    &["R", "G", "B", "A"],
+                    120,
+                    60,
+                    true,
+                    enc(Compression::Uncompressed, LineOrder::Decreasing),
+                ),
+            ),
+            // Layer-prefixed channels, PIZ (32-line chunks), 4 chunks.
+            (
+                "prefixed.exr",
+                exr_file(
+                    &["diffuse.B", "diffuse.G", "diffuse.R"],
+                    256,
+                    128,
+                    true,
+                    enc(Compression::PIZ, LineOrder::Increasing),
+                ),
+            ),
+            // Grey, RLE.
+            (
+                "grey.exr",
+                exr_file(
+                    &["Y"],
+                    64,
+                    32,
+                    false,
+                    enc(Compression::RLE, LineOrder::Increasing),
+                ),
+            ),
+        ] {
+            let f = s.path(name);
+            std::fs::write(&f, bytes).unwrap();
+            same_as_load_env(&f, &LoadOptions::default(), true);
+        }
+    }
+
+    #[test]
+    fn tiled_exr_falls_back_to_a_whole_decode() {
+        let s = Scratch::new("stream-exr-tiled");
+        let tiled = Encoding {
+            compression: Compression::ZIP16,
+            blocks: Blocks::Tiles(Vec2(16, 16)),
+            line_order: LineOrder::Increasing,
+        };
+        let f = s.path("tiled.exr");
+        std::fs::write(&f, exr_file(&["R", "G", "B"], 64, 32, true, tiled)).unwrap();
+        same_as_load_env(&f, &LoadOptions::default(), false);
+    }
+
+    #[test]
+    fn exr_errors_are_load_envs() {
+        let s = Scratch::new("stream-exr-err");
+        let good = exr_file(
+            &["R", "G", "B"],
+            128,
+            64,
+            false,
+            enc(Compression::ZIP16, LineOrder::Increasing),
+        );
+        let mut nan = exr_file(
+            &["R", "G", "B"],
+            128,
+            64,
+            false,
+            enc(Compression::Uncompressed, LineOrder::Increasing),
+        );
+        let at = nan.len() - 40;
+        nan[at..at + 4].copy_from_slice(&f32::NAN.to_le_bytes());
+        let mut huge = LoadOptions::default();
+        huge.limits.max_pixels = 100;
+        for (name, bytes, opts) in [
+            (
+                "cut.exr",
+                good[..good.len() - 300].to_vec(),
+                LoadOptions::default(),
+            ),
+            ("head.exr", good[..200].to_vec(), LoadOptions::default()),
+            ("nan.exr", nan, LoadOptions::default()),
+            ("big.exr", good.clone(), huge),
+            (
+                "depth.exr",
+                exr_file(&["Z"], 64, 32, false, Encoding::UNCOMPRESSED),
+                LoadOptions::default(),
+            ),
+        ] {
+            let f = s.path(name);
+            std::fs::write(&f, bytes).unwrap();
+            let Err(want) = load_env(Source::Path(&f), &opts).map(|_| ()) else {
+                panic!("{name}: load_env accepted it");
+            };
+            let got = streamed(&f, &opts).unwrap_err();
+            assert_eq!(got, want.to_string(), "{name}");
+        }
+    }
+}
