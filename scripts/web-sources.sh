@@ -19,7 +19,7 @@ cd "$(dirname "$0")/.."
 inputs=(web/index.html web/package.json web/package-lock.json web/tsconfig.json
         web/vite.config.ts web/build.sh web/src web/public
         crates/sh9-wasm crates/sh9 crates/sh9-io crates/sh9-export assets
-        crates/sh9-render/src/shaders/sh9.wgsl)
+        crates/sh9-render/src/shaders/sh9.wgsl crates/sh9-render/src/shaders/project.wgsl)
 hash="$(for p in "${inputs[@]}"; do
           [ -e "$p" ] && find "$p" -type f ! -path 'web/src/wasm/pkg/*' ! -path '*/tests/*' \
             ! -path '*/benches/*' ! -path '*/examples/*' ! -name '*.md'

@@ -6,9 +6,9 @@ import { type Orbit, defaultOrbit, projection, resolve, view } from './math/came
 import { identity4, mat3FromFlat, mul4 } from './math/mat';
 import { type Mesh } from './mesh/types';
 import { sphere, torus } from './mesh/shapes';
-import { type Frame, type Renderer, TONEMAPS, type ToneMapName } from './gpu/types';
+import { type Frame, type GpuProjected, type Renderer, TONEMAPS, type ToneMapName } from './gpu/types';
 import { IRR_H, IRR_W, type MapInfo } from './protocol';
-import { errorStats, matrices, rotateCoeffs, rotationMatrix, shIrradianceMap } from './wasm';
+import { errorStats, matrices, rotateCoeffs, rotationMatrix, rotationUniform, shIrradianceMap } from './wasm';
 
 export type ObjectKind = 'sphere' | 'torus' | 'mesh';
 
@@ -30,6 +30,11 @@ export class App {
   /** Exact irradiance of the rotated map, and the rotation it was made for. */
   exact: Float32Array | null = null;
   exactFor = { yaw: 0, pitch: 0 };
+  /** The current map's GPU projection (WebGPU), once it has run. */
+  gpuProjection: GpuProjected | null = null;
+  /** Whether the renderer lights from coefficients on the GPU (WebGPU with
+   *  a projector); false: the CPU matrices (WebGL2). */
+  gpuLighting = false;
   /** Latest derived values (for the page and the tests). */
   effective: Float64Array = new Float64Array(27);
   shMap: Float32Array = new Float32Array(3 * IRR_W * IRR_H);
@@ -97,7 +102,15 @@ export class App {
       envRotation: mat3FromFlat(rotationMatrix(this.yaw, this.pitch)),
       showBackground: this.showBackground,
       clear: [0.16, 0.17, 0.19],
+      gpuLighting: this.gpuLighting ? { source: this.lightSource(), rotation: Float32Array.from(rotationUniform(this.yaw, this.pitch)) } : undefined,
     };
+  }
+
+  /** The GPU's own projection while the table holds the map's coefficients
+   *  unedited; the edited values once the user changes them. */
+  private lightSource(): 'projected' | Float64Array {
+    const edited = this.coeffs.some((v, k) => v !== this.original[k]);
+    return this.gpuProjection && !edited ? 'projected' : Float64Array.from(this.coeffs);
   }
 
   draw(): void {

@@ -12,7 +12,9 @@ import { fmtPercent, fmtShort } from './ui/format';
 import { drawIrradiance } from './ui/irrPanel';
 import { clearError, errorText, showError, showWarnings } from './ui/messages';
 import { attachOrbit } from './ui/orbit';
-import { coeffNames, exportText, loadWasm, version } from './wasm';
+import { coeffNames, exportText, loadWasm, projectShaderConstants, version } from './wasm';
+import { WebGpuRenderer } from './gpu/webgpu';
+import type { GpuUploadData } from './gpu/project';
 import { RingingPanel } from './ui/ringingPanel';
 
 /** The export tabs: ids as crates/sh9-export's Format::from_name knows them,
@@ -77,6 +79,7 @@ function onReply(r: Reply): void {
       app.coeffs = Float64Array.from(r.coeffs);
       app.exact = r.exact;
       app.exactFor = { yaw: app.yaw, pitch: app.pitch };
+      startGpuProjection(r.id, r.gpu, r.gpuNote);
       onlySnapshot = null;
       table.setOnly(null);
       app.renderer.setEnvironment(r.background, 2 * BG_H, BG_H);
@@ -113,6 +116,62 @@ function onReply(r: Reply): void {
       benchWaiters.delete(r.id);
       break;
   }
+}
+
+/** The WebGPU renderer when it can project maps (project.wgsl), else null. */
+function gpuRenderer(): WebGpuRenderer | null {
+  const r = app.renderer;
+  return r instanceof WebGpuRenderer && r.canProject ? r : null;
+}
+
+/** Relative L2 distance of two 27-number coefficient sets (b the reference). */
+function relL2(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  let num = 0, den = 0;
+  for (let k = 0; k < 27; k++) {
+    num += (a[k] - b[k]) ** 2;
+    den += b[k] ** 2;
+  }
+  return Math.sqrt(num / den);
+}
+
+/** Under WebGPU: projects the new map with project.wgsl and, when it is
+ *  done, lights from the GPU's coefficients. The table keeps the wasm f64
+ *  projection (what `sh9 coeffs` prints); the line under it shows the GPU's
+ *  time and its distance from the table, and the GPU values themselves. */
+function startGpuProjection(id: number, up: GpuUploadData | undefined, note: string | undefined): void {
+  const g = gpuRenderer();
+  if (!g) return;
+  app.gpuProjection = null;
+  g.forgetProjection();
+  const el = $('gpu-info');
+  el.hidden = false;
+  document.body.dataset.projection = 'pending';
+  if (!up) {
+    el.textContent = `not projected on the GPU: ${note ?? 'no upload'}; the lighting uses the wasm projection above`;
+    document.body.dataset.projection = 'wasm';
+    return;
+  }
+  el.textContent = 'projecting on the GPU…';
+  const cpu = Float64Array.from(app.original);
+  g.project(up).then(
+    (p) => {
+      if (id !== pendingLoad) return;
+      app.gpuProjection = p;
+      const e = relL2(p.coeffs, cpu);
+      const sh = up.shape === 'cube' ? `6 x ${up.width}²` : `${up.width}x${up.height}`;
+      el.textContent = `projected on the GPU too (WebGPU compute, sh9-render's project.wgsl, ${sh}): ${p.ms.toFixed(1)} ms upload to completion; relative L2 from the table ${e.toExponential(1)}; the lighting and the rotation sliders use the GPU's coefficients.`;
+      el.title = `GPU L_lm (R, G, B): ${Array.from({ length: 9 }, (_, k) => `${coeffNames()[k]} ${[0, 1, 2].map((c) => fmtShort(p.coeffs[3 * k + c], 7)).join(' ')}`).join('; ')}`;
+      document.body.dataset.gpuCoeffs = JSON.stringify(Array.from(p.coeffs));
+      document.body.dataset.gpuProjectMs = String(p.ms);
+      document.body.dataset.projection = 'gpu';
+      app.requestFrame();
+    },
+    (err: unknown) => {
+      if (id !== pendingLoad) return;
+      el.textContent = `the GPU projection failed (${errorText(err)}); the lighting uses the wasm projection above`;
+      document.body.dataset.projection = 'wasm';
+    },
+  );
 }
 
 /** Exposure so that a white diffuse sphere under L00 alone shows about 0.5:
@@ -184,7 +243,7 @@ function loadBytes(bytes: ArrayBuffer, name: string): void {
   // Empty or not a positive number: the decoder's default limit.
   const limit = Number(($('max-pixels') as HTMLInputElement).value);
   const maxPixels = Number.isFinite(limit) && limit >= 1 ? limit : undefined;
-  send({ type: 'load', id: pendingLoad, bytes, name, layout, sanitize, maxPixels, yaw: app.yaw, pitch: app.pitch }, [bytes]);
+  send({ type: 'load', id: pendingLoad, bytes, name, layout, sanitize, maxPixels, yaw: app.yaw, pitch: app.pitch, gpuMaxDim: gpuRenderer()?.maxTextureDim }, [bytes]);
 }
 
 function onEdit(i: number, ch: number, v: number): void {
@@ -297,7 +356,7 @@ async function initialMap(): Promise<void> {
   }
   setBusy(true);
   pendingLoad = nextId++;
-  send({ type: 'embedded', id: pendingLoad, yaw: app.yaw, pitch: app.pitch });
+  send({ type: 'embedded', id: pendingLoad, yaw: app.yaw, pitch: app.pitch, gpuMaxDim: gpuRenderer()?.maxTextureDim });
 }
 
 async function main(): Promise<void> {
@@ -312,8 +371,10 @@ async function main(): Promise<void> {
   exporter = new ExportPanel(EXPORT_FORMATS, (id) =>
     exportText(id, app.effective, app.info?.name ?? 'sh9 viewer', notes()),
   );
-  const { renderer, note } = await pickRenderer(app.canvas(), backendParam(location.search), readbackParam(location.search));
+  const { renderer, note } = await pickRenderer(app.canvas(), backendParam(location.search), readbackParam(location.search), projectShaderConstants());
   app.setRenderer(renderer);
+  app.gpuLighting = gpuRenderer() !== null;
+  if (renderer instanceof WebGpuRenderer && renderer.projectorError) showError(`the GPU projector could not be built: ${renderer.projectorError}`);
   renderer.onLost = (m) => showError(m);
   document.body.dataset.backend = renderer.kind;
   $('status').textContent = `${renderer.kind === 'webgpu' ? 'WebGPU' : 'WebGL2'} — ${renderer.description}${note ? ` — ${note}` : ''}`;
@@ -346,4 +407,13 @@ async function capture(): Promise<{ width: number; height: number; rgba: string 
   return { width: c.width, height: c.height, rgba: btoa(s) };
 }
 
-(window as unknown as { sh9: unknown }).sh9 = { app, fmtShort, bench, capture, idle: () => app.renderer.idle() };
+/** The coefficients the GPU shading last used (rotated on the GPU), read
+ *  back, and how many frames were lit that way; null without a GPU path. */
+async function gpuLit(): Promise<{ coeffs: number[]; frames: number } | null> {
+  const g = gpuRenderer();
+  if (!g) return null;
+  await g.idle();
+  return { coeffs: Array.from(await g.readLit()), frames: g.gpuLitFrames };
+}
+
+(window as unknown as { sh9: unknown }).sh9 = { app, fmtShort, bench, capture, gpuLit, idle: () => app.renderer.idle() };

@@ -3,12 +3,25 @@
 
 import { BG_H, IRR_H, IRR_W, LIGHT_GRID, type Reply, type Request } from './protocol';
 import { EnvMap, type Lights, loadWasm } from './wasm';
+import type { GpuUploadData } from './gpu/project';
 
 let lights: Lights | null = null;
 
 const post = (r: Reply, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(r, transfer);
 
-function loaded(id: number, m: EnvMap, yaw: number, pitch: number): void {
+/** The map as project.wgsl reads it, or why the GPU cannot project it. */
+function gpuUpload(m: EnvMap, maxDim: number): { gpu?: GpuUploadData; gpuNote?: string } {
+  try {
+    const u = m.gpuUpload(maxDim);
+    const gpu: GpuUploadData = { shape: u.shape as 'latlong' | 'cube', width: u.width, height: u.height, texels: u.texels, tableA: u.tableA, tableB: u.tableB };
+    u.free();
+    return { gpu };
+  } catch (e) {
+    return { gpuNote: e instanceof Error ? e.message : String(e) };
+  }
+}
+
+function loaded(id: number, m: EnvMap, yaw: number, pitch: number, gpuMaxDim?: number): void {
   const t0 = performance.now();
   const p = m.project();
   const projectMs = performance.now() - t0;
@@ -18,9 +31,12 @@ function loaded(id: number, m: EnvMap, yaw: number, pitch: number): void {
   lights?.free();
   lights = l;
   const info = { name: m.name, format: m.format, width: m.width, height: m.height, layout: m.layout, warnings: m.warnings, projectMs, solidAngleSum: p[27] };
+  const g = gpuMaxDim ? gpuUpload(m, gpuMaxDim) : {};
   m.free();
   const coeffs = Float64Array.from(p.subarray(0, 27));
-  post({ type: 'loaded', id, info, coeffs, background, exact }, [background.buffer, exact.buffer]);
+  const transfer: Transferable[] = [background.buffer, exact.buffer];
+  if (g.gpu) transfer.push(g.gpu.texels.buffer as ArrayBuffer, g.gpu.tableA.buffer as ArrayBuffer, g.gpu.tableB.buffer as ArrayBuffer);
+  post({ type: 'loaded', id, info, coeffs, background, exact, ...g }, transfer);
 }
 
 async function handle(req: Request): Promise<void> {
@@ -28,11 +44,11 @@ async function handle(req: Request): Promise<void> {
   switch (req.type) {
     case 'load': {
       const m = EnvMap.decode(new Uint8Array(req.bytes), req.name, req.layout, req.sanitize, req.maxPixels);
-      loaded(req.id, m, req.yaw, req.pitch);
+      loaded(req.id, m, req.yaw, req.pitch, req.gpuMaxDim);
       break;
     }
     case 'embedded':
-      loaded(req.id, EnvMap.embedded(), req.yaw, req.pitch);
+      loaded(req.id, EnvMap.embedded(), req.yaw, req.pitch, req.gpuMaxDim);
       break;
     case 'exact': {
       if (!lights) throw new Error('no map loaded');

@@ -6,7 +6,7 @@
 //! (`[L00.r, L00.g, L00.b, L1-1.r, ...]`), raw L_lm in the probe frame.
 
 use crate::envmap::{DecodeOptions, EnvMap};
-use crate::{export, maps, preview, rotation, shaping, ViewerError};
+use crate::{export, gpu, maps, preview, rotation, shaping, ViewerError};
 use sh9::layout::Layout;
 use sh9::ShCoeffs;
 use wasm_bindgen::prelude::*;
@@ -117,6 +117,16 @@ impl JsEnvMap {
         self.inner.display_latlong(h).map_err(js_err)
     }
 
+    /// The map as `project.wgsl` reads it (texture layers and the core's
+    /// tables); an error says why the GPU cannot project it (layout, or a
+    /// layer larger than `max_dim`, the adapter's texture limit).
+    #[wasm_bindgen(js_name = gpuUpload)]
+    pub fn gpu_upload(&self, max_dim: usize) -> Result<GpuUpload, JsError> {
+        gpu::upload(&self.inner, max_dim)
+            .map(|inner| GpuUpload { inner })
+            .map_err(js_err)
+    }
+
     /// The map reduced to point lights on a `2n x n` grid, for the exact
     /// irradiance map.
     pub fn lights(&self, n: usize) -> Result<Lights, JsError> {
@@ -124,6 +134,58 @@ impl JsEnvMap {
             .map(|inner| Lights { inner })
             .map_err(js_err)
     }
+}
+
+/// A map ready for the WebGPU projector ([`gpu::GpuUpload`]).
+#[wasm_bindgen]
+pub struct GpuUpload {
+    inner: gpu::GpuUpload,
+}
+
+#[wasm_bindgen]
+impl GpuUpload {
+    /// `latlong` or `cube`.
+    #[wasm_bindgen(getter)]
+    pub fn shape(&self) -> String {
+        self.inner.shape.to_owned()
+    }
+    #[wasm_bindgen(getter)]
+    pub fn width(&self) -> usize {
+        self.inner.width
+    }
+    #[wasm_bindgen(getter)]
+    pub fn height(&self) -> usize {
+        self.inner.height
+    }
+    /// RGBA f32 texels, layer after layer (1 latlong layer or 6 cube faces).
+    #[wasm_bindgen(getter)]
+    pub fn texels(&self) -> Vec<f32> {
+        self.inner.texels.clone()
+    }
+    /// Latlong rows (binding 3) or cube solid angles (binding 5).
+    #[wasm_bindgen(getter, js_name = tableA)]
+    pub fn table_a(&self) -> Vec<f32> {
+        self.inner.table_a.clone()
+    }
+    /// Latlong columns (binding 4); empty for a cube.
+    #[wasm_bindgen(getter, js_name = tableB)]
+    pub fn table_b(&self) -> Vec<f32> {
+        self.inner.table_b.clone()
+    }
+}
+
+/// The WGSL constants `project.wgsl` expects before its text (basis:
+/// RH2001 eq. 3; c1..c5: eq. 12), from the core.
+#[wasm_bindgen(js_name = projectShaderConstants)]
+pub fn project_shader_constants() -> String {
+    sh9::gpu_tables::wgsl_constants()
+}
+
+/// The `Rotation` uniform of `project.wgsl` (108 f32) for the environment
+/// rotated by (yaw, pitch) degrees: the lighting turns on the GPU.
+#[wasm_bindgen(js_name = rotationUniform)]
+pub fn rotation_uniform(yaw_deg: f64, pitch_deg: f64) -> Vec<f32> {
+    sh9::gpu_tables::rotation_uniform(&rotation::rotation_matrix(yaw_deg, pitch_deg)).to_vec()
 }
 
 /// Point lights of a map ([`maps::PointLights`]).

@@ -33,6 +33,14 @@ pub enum ViewerError {
         /// `3 * width * height` of the maps' size.
         expected: usize,
     },
+    /// The GPU projector reads latlong and cube maps only.
+    GpuLayout(sh9::LayoutKind),
+    /// A map layer larger than the adapter's texture limit `max`.
+    GpuTooLarge {
+        width: usize,
+        height: usize,
+        max: usize,
+    },
     /// The math core refused (a size that fits no layout, a negative
     /// mean...); `map` names the map it was about, if any.
     Core {
@@ -79,6 +87,15 @@ impl fmt::Display for ViewerError {
             ViewerError::MapLength { expected } => {
                 write!(f, "irradiance maps must both hold {expected} floats")
             }
+            ViewerError::GpuLayout(k) => write!(
+                f,
+                "the GPU projector takes latlong and cube maps, not {}",
+                k.name()
+            ),
+            ViewerError::GpuTooLarge { width, height, max } => write!(
+                f,
+                "a {width}x{height} layer is larger than this adapter's {max}-texel textures"
+            ),
             ViewerError::Core {
                 map: Some(m),
                 source,

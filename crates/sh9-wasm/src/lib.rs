@@ -20,6 +20,7 @@ pub mod bindings;
 pub mod envmap;
 pub mod error;
 pub mod export;
+pub mod gpu;
 pub mod maps;
 pub mod preview;
 pub mod rotation;

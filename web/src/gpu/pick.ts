@@ -18,10 +18,12 @@ export function readbackParam(search: string): boolean {
   return new URLSearchParams(search).get('present') === 'readback';
 }
 
-export async function pickRenderer(canvas: HTMLCanvasElement, want: Backend, readback = false): Promise<{ renderer: Renderer; note: string }> {
+/** `projectConstants`: sh9-wasm's projectShaderConstants(), so that a
+ *  WebGPU renderer also projects maps on the GPU (project.wgsl). */
+export async function pickRenderer(canvas: HTMLCanvasElement, want: Backend, readback = false, projectConstants?: string): Promise<{ renderer: Renderer; note: string }> {
   if (want === 'webgl2') return { renderer: new WebGl2Renderer(canvas), note: '' };
   try {
-    return { renderer: await WebGpuRenderer.create(canvas, readback), note: '' };
+    return { renderer: await WebGpuRenderer.create(canvas, readback, projectConstants), note: '' };
   } catch (e) {
     if (want === 'webgpu') throw new Error(`WebGPU was asked for (?backend=webgpu) but is not usable: ${e instanceof Error ? e.message : e}`);
     // A canvas that tried WebGPU cannot switch context type: use a fresh one.

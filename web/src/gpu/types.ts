@@ -28,6 +28,19 @@ export interface Frame {
   showBackground: boolean;
   /** Display colour (linear, before tone mapping) when there is no background. */
   clear: [number, number, number];
+  /** WebGPU: light from coefficients on the GPU instead of `irradiance`:
+   *  the map's GPU projection (`'projected'`) or the page's edited values
+   *  (27 numbers), turned on the GPU by `rotation` (project.wgsl's Rotation
+   *  uniform, sh9-wasm's rotationUniform). WebGL2 ignores it. */
+  gpuLighting?: { source: 'projected' | Float64Array; rotation: Float32Array };
+}
+
+/** A map projected on the GPU: fenced wall time, and the coefficients read
+ *  back for display (27, coefficient-major) with their solid-angle sum. */
+export interface GpuProjected {
+  ms: number;
+  coeffs: Float64Array;
+  solidAngle: number;
 }
 
 export interface Renderer {

@@ -10,6 +10,9 @@ import { FLAG_MIRRORED, FLAG_SRGB_IN_SHADER, type Frame, rayBasis } from './type
 
 /** Byte size of sh9.wgsl's Uniforms (see the table in its header). */
 export const UNIFORM_BYTES = 416;
+/** Byte offset of irr_r in sh9.wgsl's Uniforms: the three irradiance
+ *  matrices (192 bytes) follow the three 4x4 transforms. */
+export const UNIFORM_MATRICES_OFFSET = 192;
 /** Byte size of background.wgsl's Params: seven vec4s. */
 export const PARAMS_BYTES = 7 * 16;
 

@@ -3,13 +3,16 @@
 // (imported from that path at build time, not copied): vs_main/fs_main and
 // vs_background/fs_background, with the Uniforms layout documented there.
 // Only the per-pixel background lookup (background.wgsl) is the page's own:
-// sh9-render does it on the CPU.
+// sh9-render does it on the CPU. The coefficients are projected and rotated
+// on the GPU by sh9-render's project.wgsl (./project.ts); the shading reads
+// them from there (a buffer copy into its uniforms) with no readback.
 
 import sh9Wgsl from '../../../crates/sh9-render/src/shaders/sh9.wgsl?raw';
 import backgroundWgsl from './background.wgsl?raw';
 import { type Mesh } from '../mesh/types';
-import { FLAG_SRGB_IN_SHADER, type Frame, type Renderer } from './types';
-import { PARAMS_BYTES, UNIFORM_BYTES, packParams, packUniforms, surfaceFlags } from './uniforms';
+import { FLAG_SRGB_IN_SHADER, type Frame, type GpuProjected, type Renderer } from './types';
+import { PARAMS_BYTES, UNIFORM_BYTES, UNIFORM_MATRICES_OFFSET, packParams, packUniforms, surfaceFlags } from './uniforms';
+import { GpuProjector, type GpuUploadData, OUTPUT_MATRICES_OFFSET, decodeCoeffs } from './project';
 
 interface GpuPart {
   pos: GPUBuffer;
@@ -45,6 +48,14 @@ export class WebGpuRenderer implements Renderer {
   private bgTex: GPUTexture | null = null;
   private bgBinds: { draw: GPUBindGroup; compute: GPUBindGroup } | null = null;
   private depth: GPUTexture | null = null;
+  /** The GPU projector, when project.wgsl compiled on this device. */
+  private projector: GpuProjector | null = null;
+  /** Why there is no projector (shown by the page). */
+  projectorError = '';
+  /** Frames whose lighting came through the GPU rotation (tests, page). */
+  gpuLitFrames = 0;
+  /** Whether `projector.projected` holds the current map's coefficients. */
+  private hasProjection = false;
 
   private constructor(private canvas: HTMLCanvasElement) {}
 
@@ -52,7 +63,7 @@ export class WebGpuRenderer implements Renderer {
    *  configure the canvas for WebGPU; render offscreen, read the pixels back
    *  and show them through a 2D context (slower; for headless Chromium,
    *  whose WebGPU canvases lose their device when run with --disable-gpu). */
-  static async create(canvas: HTMLCanvasElement, readback = false): Promise<WebGpuRenderer> {
+  static async create(canvas: HTMLCanvasElement, readback = false, projectConstants?: string): Promise<WebGpuRenderer> {
     if (!('gpu' in navigator) || !navigator.gpu) throw new Error('this browser has no WebGPU (navigator.gpu is missing)');
     const adapter = await navigator.gpu.requestAdapter();
     if (!adapter) throw new Error('WebGPU is present but no adapter is available');
@@ -63,7 +74,45 @@ export class WebGpuRenderer implements Renderer {
     r.device.lost.then((l) => r.onLost?.(`WebGPU device lost: ${l.message || l.reason}`));
     r.device.addEventListener('uncapturederror', (e) => r.onLost?.(`WebGPU error: ${(e as GPUUncapturedErrorEvent).error.message}`));
     await r.init(readback);
+    if (projectConstants !== undefined)
+      try {
+        r.projector = await GpuProjector.create(r.device, projectConstants);
+      } catch (e) {
+        r.projectorError = e instanceof Error ? e.message : String(e);
+      }
     return r;
+  }
+
+  /** Projects a map on the GPU (project.wgsl) into the buffer the shading
+   *  reads; resolves with the fenced wall time and, read back for the
+   *  page's display only, the coefficients. */
+  async project(up: GpuUploadData): Promise<GpuProjected> {
+    if (!this.projector) throw new Error(this.projectorError || 'no GPU projector');
+    this.hasProjection = false;
+    const { ms } = await this.projector.project(up);
+    this.hasProjection = true;
+    const f = await this.projector.read('projected');
+    return { ms, coeffs: decodeCoeffs(f), solidAngle: f[36] };
+  }
+
+  /** A new map is on its way: its projection is not in the buffer yet. */
+  forgetProjection(): void {
+    this.hasProjection = false;
+  }
+
+  get canProject(): boolean {
+    return this.projector !== null;
+  }
+
+  /** The largest texture layer this device takes. */
+  get maxTextureDim(): number {
+    return this.device.limits.maxTextureDimension2D;
+  }
+
+  /** The rotated coefficients the shading last used, read back (tests). */
+  async readLit(): Promise<Float64Array> {
+    if (!this.projector) throw new Error('no GPU projector');
+    return decodeCoeffs(await this.projector.read('lit'));
   }
 
   /** Resolves when no readback frame is in flight. */
@@ -266,6 +315,16 @@ export class WebGpuRenderer implements Renderer {
     d.queue.writeBuffer(this.bgParams, 0, packParams(f));
 
     const enc = d.createCommandEncoder();
+    const g = f.gpuLighting;
+    if (g && this.projector && (g.source !== 'projected' || this.hasProjection)) {
+      // Lighting on the GPU: rotate the coefficients where the projector
+      // left them (or the page's edited values), then copy the matrices
+      // into every part's uniforms, over the CPU matrices written above.
+      if (g.source !== 'projected') this.projector.setEdited(g.source);
+      this.projector.encodeRotation(enc, g.rotation, g.source === 'projected' ? 'projected' : 'edited');
+      for (const p of this.parts) enc.copyBufferToBuffer(this.projector.lit, OUTPUT_MATRICES_OFFSET, p.uniforms, UNIFORM_MATRICES_OFFSET, 192);
+      this.gpuLitFrames++;
+    }
     if (f.showBackground) {
       const cp = enc.beginComputePass();
       cp.setPipeline(this.bgCompute);

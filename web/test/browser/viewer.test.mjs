@@ -281,6 +281,82 @@ describe('WebGL2 path', () => {
   });
 });
 
+/** Relative L2 distance of two flat coefficient lists (b the reference). */
+function relL2(a, b) {
+  let num = 0, den = 0;
+  for (let k = 0; k < b.length; k++) {
+    num += (a[k] - b[k]) ** 2;
+    den += b[k] ** 2;
+  }
+  return Math.sqrt(num / den);
+}
+
+/** Largest channel difference off the sphere's silhouette (1.5 px band
+ *  where the two rasterisers may disagree about coverage). */
+function worstOffSilhouette(a, b) {
+  const { cx, cy, r } = sphereDisc(a.width, a.height);
+  let worst = 0;
+  for (let k = 0; k < a.width * a.height; k++) {
+    const x = (k % a.width) + 0.5, y = Math.floor(k / a.width) + 0.5;
+    if (Math.abs(Math.hypot(x - cx, y - cy) - r) <= 1.5) continue;
+    for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(a.data[4 * k + c] - b.data[4 * k + c]));
+  }
+  return worst;
+}
+
+describe('the coefficients on the GPU (issue 13)', () => {
+  test('WebGPU projects the dropped map with project.wgsl and relights the sliders on the GPU; WebGL2 keeps the wasm path', async () => {
+    const gpu = await openPage(browser.context, server.url, { backend: 'webgpu' });
+    const gl = await openPage(browser.context, server.url, { backend: 'webgl2' });
+    try {
+      for (const f of [GRACE, STPETERS_CROSS]) {
+        const name = f.split('/').pop();
+        for (const p of [gpu.page, gl.page]) {
+          await dropFile(p, name, readShared(f));
+          await waitReady(p, name);
+        }
+        await gpu.page.waitForFunction(() => document.body.dataset.projection === 'gpu', null, { timeout: 60000 });
+        // The GPU's coefficients against the wasm f64 projection the table
+        // shows (7 significant digits: 5e-7 relative rounding): within the
+        // issue's 1e-5 relative L2 (f32 sums on the GPU, a few 1e-7).
+        const g = JSON.parse(await gpu.page.evaluate(() => document.body.dataset.gpuCoeffs));
+        const cpu = (await shownCoeffs(gpu.page)).flat();
+        const e = relL2(g, cpu);
+        console.log(`${name}: GPU projection vs wasm: relative L2 ${e.toExponential(2)}`);
+        assert.ok(e < 1e-5, `${name}: GPU vs wasm relative L2 ${e}`);
+        assert.match(await gpu.page.locator('#gpu-info').textContent(), /projected on the GPU too \(WebGPU compute, sh9-render's project\.wgsl, .*\): [\d.]+ ms/);
+        // WebGL2: no GPU projection, the wasm path alone.
+        assert.equal(await gl.page.locator('#gpu-info').isHidden(), true);
+        assert.equal(await gl.page.evaluate(() => document.body.dataset.projection ?? null), null);
+      }
+      // Turn the map on both pages: WebGPU rotates the coefficients on the
+      // GPU (rotate in project.wgsl), WebGL2 uses the wasm rotation.
+      for (const p of [gpu.page, gl.page])
+        for (const [id, v] of [['yaw', '90'], ['pitch', '30']]) {
+          await p.locator(`#${id}`).fill(v);
+          await p.locator(`#${id}`).dispatchEvent('input');
+        }
+      const a = await shotCanvas(gpu.page, 'webgpu-gpu-lit-yaw90-pitch30');
+      const b = await shotCanvas(gl.page, 'webgl2-cpu-lit-yaw90-pitch30');
+      const lit = await gpu.page.evaluate(() => window.sh9.gpuLit());
+      const eff = await gpu.page.evaluate(() => Array.from(window.sh9.app.effective));
+      // What the shading used, read back: the wasm rotation of the table's
+      // coefficients within 1e-5 (the projection's f32 error plus one f32
+      // 9x9 product).
+      const er = relL2(lit.coeffs, eff);
+      console.log(`rotated on the GPU vs wasm rotation: relative L2 ${er.toExponential(2)}; ${lit.frames} GPU-lit frames`);
+      assert.ok(er < 1e-5, `GPU rotation vs wasm: ${er}`);
+      assert.ok(lit.frames > 0, 'no frame was lit through the GPU path');
+      // Same picture as the CPU path: the WebGL2 comparison's tolerance.
+      const worst = worstOffSilhouette(a, b);
+      assert.ok(worst <= 2, `GPU-lit vs WebGL2 at yaw 90 pitch 30: a pixel differs by ${worst} levels`);
+    } finally {
+      await gpu.page.close();
+      await gl.page.close();
+    }
+  });
+});
+
 /** One raw HTTP/1.1 request to the server (no client-side normalisation
  *  of the path, unlike fetch); resolves to the status code. */
 function rawStatus(url, target, host) {

@@ -5,7 +5,7 @@
 // fails here until the packing follows.
 import { describe, expect, it } from 'vitest';
 import layout from '../../src/gpu/uniforms.gen.json';
-import { PARAMS_BYTES, UNIFORM_BYTES, packParams, packUniforms } from '../../src/gpu/uniforms';
+import { PARAMS_BYTES, UNIFORM_BYTES, UNIFORM_MATRICES_OFFSET, packParams, packUniforms } from '../../src/gpu/uniforms';
 import { identity4 } from '../../src/math/mat';
 import { defaultOrbit, resolve } from '../../src/math/camera';
 import { type Frame } from '../../src/gpu/types';
@@ -32,6 +32,15 @@ describe('sh9.wgsl Uniforms, as naga lays it out', () => {
   it('has the size the page allocates', () => {
     expect(u.size).toBe(UNIFORM_BYTES);
     expect(u.members.map((m) => m.name)).toEqual(['view_proj', 'model', 'normal_matrix', 'irr_r', 'irr_g', 'irr_b', 'base_color', 'exposure', 'tonemap', 'flags', '_pad']);
+  });
+
+  it('has the three irradiance matrices where the GPU lighting copies them', () => {
+    // WebGpuRenderer copies 192 bytes (irr_r, irr_g, irr_b) from the
+    // projector's output to this offset; they must be contiguous.
+    expect(member(u, 'irr_r').offset).toBe(UNIFORM_MATRICES_OFFSET);
+    expect(member(u, 'irr_g').offset).toBe(UNIFORM_MATRICES_OFFSET + 64);
+    expect(member(u, 'irr_b').offset).toBe(UNIFORM_MATRICES_OFFSET + 128);
+    expect(member(u, 'irr_b').size).toBe(64);
   });
 
   it('packs every field at the offset naga gives it', () => {
