@@ -18,6 +18,7 @@ COEFF_NAMES: List[str]
 LAYOUTS: List[str]
 FRAMES: List[str]
 EXPORT_FORMATS: List[str]
+HAS_GPU_FEATURE: bool
 
 def load(path: _Path, max_pixels: Optional[int] = None) -> _F32:
     """Reads an image file (Radiance .hdr, OpenEXR, PFM, PNG, JPEG; the format
@@ -82,6 +83,40 @@ def project_file(path: _Path, layout: Optional[str] = None, frame: str = "probe"
     Decoder notes and negative-pixel notes become ``UserWarning``s. The GIL
     is released while loading and projecting. ``bands``: as for ``project``
     (``(N*N, 3)`` for N bands). ``max_pixels``: as for ``load``.
+    """
+    ...
+
+def gpu_project(image: _Array, layout: Optional[str] = None, frame: str = "probe", exposure: float = 1.0, sanitize: bool = False, texture: str = "rgba32float") -> _F64:
+    """The nine RGB lighting coefficients of an environment map held in memory,
+    computed on the GPU: sh9-render's WGSL projector (the shader of
+    ``sh9 coeffs --gpu``, the animated ``sh9 render`` and the browser viewer)
+    with the core's exact texel solid angles, summed in f32 in a fixed
+    order (the same result on every run).
+
+    ``image``, ``layout``, ``frame``, ``exposure``, ``sanitize``: as for
+    ``project``, except that the layout must be ``"latlong"`` or a cube
+    (``"vcross"``, ``"hcross"``, ``"faces"``): the GPU projector reads no
+    angular or mirror-ball map (``ValueError``). ``texture``:
+    ``"rgba32float"`` (default: the radiance as given) or ``"rgba16float"``
+    (half the GPU memory; radiance rounded to 11 significant bits first).
+
+    Returns float64 ``(9, 3)`` like ``project``, equal to it within 1e-5
+    relative L2 (f32 sums on the GPU; typically 1e-7). Raises
+    ``RuntimeError`` when no GPU adapter can be opened, or when this build of
+    sh9 has no GPU support (the ``gpu`` cargo feature of the Python crate;
+    ``sh9.gpu_adapter()`` is then ``None``). The GIL is released while the
+    GPU works; the first call opens the device (slower).
+    """
+    ...
+
+def gpu_adapter() -> Optional[str]:
+    """The GPU adapter ``gpu_project`` runs on, as a string: index, name,
+    ``[backend, device type]`` and driver, e.g. ``"0: llvmpipe (LLVM 15.0.6,
+    256 bits) [Vulkan, Cpu] (...)"``; ``None`` when no adapter can be opened
+    or when this build of sh9 has no GPU support (``HAS_GPU_FEATURE`` is
+    then ``False``). The first call opens the device, which ``gpu_project``
+    then reuses for its float64 ``(9, 3)`` results; no arguments, returns
+    ``Optional[str]``.
     """
     ...
 

@@ -7,7 +7,7 @@
 //!
 //! Messages are the one-line messages of the `sh9` CLI, naming the file.
 
-use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
+use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyRuntimeError, PyValueError};
 use pyo3::PyErr;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -15,6 +15,7 @@ pub enum Kind {
     Value,
     NotFound,
     Os,
+    Runtime,
 }
 
 #[derive(Clone, Debug)]
@@ -40,12 +41,20 @@ impl Error {
         }
     }
 
+    pub fn runtime(msg: impl Into<String>) -> Self {
+        Error {
+            kind: Kind::Runtime,
+            msg: msg.into(),
+        }
+    }
+
     /// The Python exception class name (reported per file by batches).
     pub fn type_name(&self) -> &'static str {
         match self.kind {
             Kind::Value => "ValueError",
             Kind::NotFound => "FileNotFoundError",
             Kind::Os => "OSError",
+            Kind::Runtime => "RuntimeError",
         }
     }
 }
@@ -88,6 +97,7 @@ impl From<Error> for PyErr {
             Kind::Value => PyValueError::new_err(e.msg),
             Kind::NotFound => PyFileNotFoundError::new_err(e.msg),
             Kind::Os => PyOSError::new_err(e.msg),
+            Kind::Runtime => PyRuntimeError::new_err(e.msg),
         }
     }
 }

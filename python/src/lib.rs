@@ -15,6 +15,7 @@ mod error;
 mod export;
 mod files;
 mod fit;
+mod gpu;
 mod lighting;
 mod options;
 mod project;
@@ -42,6 +43,9 @@ fn _sh9(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(project::load, m)?)?;
     m.add_function(wrap_pyfunction!(project::project, m)?)?;
     m.add_function(wrap_pyfunction!(project::project_file, m)?)?;
+    m.add_function(wrap_pyfunction!(gpu::gpu_project, m)?)?;
+    m.add_function(wrap_pyfunction!(gpu::gpu_adapter, m)?)?;
+    m.add("HAS_GPU_FEATURE", cfg!(feature = "gpu"))?;
     m.add_function(wrap_pyfunction!(batch::_project_files, m)?)?;
     m.add_function(wrap_pyfunction!(project::_bench_core, m)?)?;
     m.add_function(wrap_pyfunction!(lighting::matrices, m)?)?;

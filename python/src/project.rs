@@ -154,8 +154,8 @@ fn project_slice(
     project_slice_with(data, w, h, opts, |v, l, n| compute(v, l, n, opts.frame))
 }
 
-/// [`project_slice`] with the projection given (nine or N bands).
-fn project_slice_with<T>(
+/// [`project_slice`] with the projection given (nine or N bands, CPU or GPU).
+pub(crate) fn project_slice_with<T>(
     data: &[f32],
     w: usize,
     h: usize,

@@ -34,6 +34,7 @@ COEFF_NAMES: List[str]
 LAYOUTS: List[str]
 FRAMES: List[str]
 EXPORT_FORMATS: List[str]
+HAS_GPU_FEATURE: bool
 '''
 
 SIGNATURES = {
@@ -47,6 +48,11 @@ SIGNATURES = {
         "exposure: float = 1.0, sanitize: bool = False, bands: int = 3, "
         "max_pixels: Optional[int] = None) -> _F64:"
     ),
+    "gpu_project": (
+        "def gpu_project(image: _Array, layout: Optional[str] = None, frame: str = \"probe\", "
+        "exposure: float = 1.0, sanitize: bool = False, texture: str = \"rgba32float\") -> _F64:"
+    ),
+    "gpu_adapter": "def gpu_adapter() -> Optional[str]:",
     "_project_files": (
         "def _project_files(paths: Sequence[_Path], layout: Optional[str] = None, "
         "frame: str = \"probe\", exposure: float = 1.0, sanitize: bool = False, "

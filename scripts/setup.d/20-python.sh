@@ -47,11 +47,17 @@ if ! "$venv/bin/python" -c 'import numpy, scipy, pytest, distributed, mypy' >/de
 fi
 
 # Everything the wheel is built from.
+# The dev/CI build turns on the Python crate's `gpu` feature (sh9.gpu_project
+# on sh9-render's projector; python/README.md gives its cost in build time
+# and wheel size); SH9_PY_GPU=0 builds the light wheel a plain pip install
+# from source makes.
+py_features="extension-module,gpu"
+[ "${SH9_PY_GPU:-1}" = 0 ] && py_features="extension-module"
 inputs=(Cargo.toml Cargo.lock assets python/Cargo.toml python/pyproject.toml python/README.md
-        python/src python/sh9 crates/sh9 crates/sh9-io crates/sh9-export)
+        python/src python/sh9 crates/sh9 crates/sh9-io crates/sh9-export crates/sh9-render)
 stamp="$venv/sh9-build.sha256"
 hash="$(for p in "${inputs[@]}"; do [ -e "$p" ] && find "$p" -type f ! -name '*.pyc' ! -path '*/__pycache__/*' ! -path '*/tests/*'; done \
-        | LC_ALL=C sort | xargs -d '\n' sha256sum | sha256sum | cut -d' ' -f1)"
+        | LC_ALL=C sort | xargs -d '\n' sha256sum | { cat; echo "features=$py_features"; } | sha256sum | cut -d' ' -f1)"
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$hash" ] && "$venv/bin/python" -c 'import sh9' >/dev/null 2>&1; then
   exit 0
 fi
@@ -66,6 +72,7 @@ echo "building the sh9 wheel (maturin build --release, into .whl/) and installin
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$repo/target-py}"
 rm -rf "$repo/.whl"
 PATH="$venv/bin:$PATH" "$venv/bin/maturin" build --release --quiet -m python/Cargo.toml \
+  ${py_features:+--features "$py_features"} \
   --interpreter "$venv/bin/python" --out "$repo/.whl" >&2
 wheels=("$repo"/.whl/sh9-*.whl)
 if [ "${#wheels[@]}" -ne 1 ] || [ ! -f "${wheels[0]}" ]; then
