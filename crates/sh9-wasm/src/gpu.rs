@@ -119,12 +119,14 @@ mod tests {
 
     #[test]
     fn angular_and_oversized_maps_are_refused_with_the_reason() {
-        let e = upload(&decode(8, 8, "angular"), 8192).unwrap_err();
+        let e = upload(&decode(8, 8, "angular"), 8192)
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("latlong and cube") && e.contains("angular"),
             "{e}"
         );
-        let e = upload(&decode(8, 4, "latlong"), 4).unwrap_err();
+        let e = upload(&decode(8, 4, "latlong"), 4).unwrap_err().to_string();
         assert!(e.contains("4-texel"), "{e}");
     }
 }
