@@ -105,3 +105,58 @@ fn bad_animation_values_are_usage_errors() {
         assert_eq!(code, 2, "{args:?}: {err}");
     }
 }
+
+/// Regression (issue 13, item 3): with `--animate sun` the sun lit the mesh
+/// but the background was drawn from the sky without it. A dark sky with a
+/// 4-degree sun 24 degrees off the view axis, toward a corner, outside the
+/// sphere (which spans 18 degrees of the default 40-degree view): the disc
+/// (radiance 20, linear tone map) saturates its pixels; the sphere, lit by
+/// at most 20 x 0.015 sr / pi = 0.1 from it, does not; the same frame with
+/// `--animate rotate` (no sun) has no saturated pixel at all.
+#[test]
+fn sun_is_drawn_in_the_background_where_it_lights_from() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let sky = dir.path().join("dark.pfm");
+    let (w, h) = (64usize, 32usize);
+    let mut pfm = format!("PF\n{w} {h}\n-1.0\n").into_bytes();
+    for _ in 0..3 * w * h {
+        pfm.extend_from_slice(&0.02f32.to_le_bytes());
+    }
+    std::fs::write(&sky, pfm).unwrap();
+    let saturated = |anim: &str| -> usize {
+        let out = dir.path().join(format!("{anim}.png"));
+        let (code, err) = run(&[
+            "render",
+            "--env",
+            sky.to_str().unwrap(),
+            "--frames",
+            "1",
+            "--animate",
+            anim,
+            "--sun-dir",
+            "0.2876,0.2876,-0.9135",
+            "--sun-size",
+            "4",
+            "--sun-radiance",
+            "20,20,20",
+            "--size",
+            "64x64",
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let img = sh9_io::load(&dir.path().join(format!("{anim}_0000.png")))
+            .unwrap()
+            .image;
+        img.data
+            .chunks_exact(3)
+            .filter(|p| p.iter().all(|&v| v >= 0.95))
+            .count()
+    };
+    let with_sun = saturated("sun");
+    assert!(with_sun >= 10, "the sun disc shows in {with_sun} pixels");
+    assert_eq!(saturated("rotate"), 0);
+}
