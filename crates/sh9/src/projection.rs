@@ -13,7 +13,7 @@ use crate::basis::{self, BasisConsts, N_COEFFS};
 use crate::coeffs::ShCoeffs;
 use crate::error::Error;
 use crate::image::ImageView;
-use crate::layout::{EnvLayout, LatLong, Layout};
+use crate::layout::{DiscLayout, EnvLayout, LatLong, Layout};
 
 mod stream;
 pub use stream::StreamProjector;
@@ -121,7 +121,7 @@ pub fn project_detailed(img: &ImageView, layout: &EnvLayout) -> Result<Projectio
 pub(crate) fn row_sum(layout: &EnvLayout, row: &[f32], y: usize) -> Accumulator {
     match layout {
         EnvLayout::LatLong(ll) => latlong_row(row, ll, y),
-        EnvLayout::Angular(d) | EnvLayout::MirrorBall(d) => table_row(row, d.row_tables(y)),
+        EnvLayout::Angular(d) | EnvLayout::MirrorBall(d) => disc_row(row, d, y),
         EnvLayout::Cube(c) => {
             let mut acc = Accumulator::new();
             c.visit_row(y, |x, d, w| {
@@ -263,16 +263,15 @@ pub(crate) fn block_sum<T>(
     (b * ROWS_PER_TASK..end).map(f).fold(zero(), merge)
 }
 
-/// One row of a layout with precomputed direction and solid-angle tables
-/// (the disc layouts): a monomorphic loop, no per-texel closure call.
-fn table_row(row: &[f32], (dirs, omega): (&[[f32; 3]], &[f64])) -> Accumulator {
+/// One row of a disc layout from its precomputed direction and
+/// solid-angle tables: a monomorphic loop, no per-texel dynamic call.
+fn disc_row(row: &[f32], disc: &DiscLayout, y: usize) -> Accumulator {
     let mut acc = Accumulator::new();
-    for ((d, &w), p) in dirs.iter().zip(omega.iter()).zip(row.chunks_exact(3)) {
-        if w > 0.0 {
-            let d = [d[0] as f64, d[1] as f64, d[2] as f64];
-            acc.add(d, w, [p[0] as f64, p[1] as f64, p[2] as f64]);
-        }
-    }
+    disc.visit_row(y, |x, d, w| {
+        let p = &row[3 * x..3 * x + 3];
+        let d = [d[0] as f64, d[1] as f64, d[2] as f64];
+        acc.add(d, w, [p[0] as f64, p[1] as f64, p[2] as f64]);
+    });
     acc
 }
 

@@ -2,9 +2,10 @@
 //! [`Layout`] parameterised by its [`RadialMap`]. The maps, the frame and the
 //! solid-angle densities are in [`super::radial`]; the exact per-texel solid
 //! angles (Green's theorem, one shared edge table by the disc's symmetry) in
-//! [`super::disc_tables`].
+//! [`super::disc_tables`], the rim in [`super::disc_rim`], the tables of one
+//! quadrant and their rows in [`super::disc_rows`].
 
-use super::disc_tables::DiscTables;
+use super::disc_rows::DiscTables;
 use super::radial::RadialMap;
 use super::{normalize, Layout, LayoutKind, PixelPos};
 use std::sync::Arc;
@@ -34,10 +35,13 @@ impl DiscLayout {
         self.map
     }
 
-    /// Row `y` of the per-texel direction (f32) and solid-angle tables.
+    /// Calls `f(x, direction, solid_angle)` for every texel of row `y`
+    /// with a positive solid angle, left to right: the tables' f32
+    /// direction and exact solid angle, with no per-texel dynamic call (the
+    /// projections' inner loop).
     #[inline]
-    pub fn row_tables(&self, y: usize) -> (&[[f32; 3]], &[f64]) {
-        self.tables.row(y)
+    pub fn visit_row(&self, y: usize, f: impl FnMut(usize, [f32; 3], f64)) {
+        self.tables.visit_row(y, f)
     }
 }
 
@@ -61,7 +65,7 @@ impl Layout for DiscLayout {
         self.tables.direction(x, y)
     }
     fn texel_solid_angle(&self, x: usize, y: usize) -> f64 {
-        self.tables.omega[y * self.tables.n + x]
+        self.tables.solid_angle(x, y)
     }
     fn direction_to_pixel(&self, d: [f64; 3]) -> PixelPos {
         let d = normalize(d);

@@ -41,31 +41,20 @@
 //! under the 1e-6 per texel the layout promises (`tests/disc_tables.rs`
 //! checks every texel against the previous 4-node table).
 
-use super::radial::{Kernel, RadialMap};
+use super::disc_rim::rim_arc;
+use super::radial::Kernel;
+#[cfg(test)]
+use super::radial::RadialMap;
 use crate::quadrature::gauss_legendre;
 
 /// Gauss-Legendre nodes per piece of an edge.
 pub(crate) const EDGE_NODES: usize = 3;
 /// Pieces per unit length of an edge (pieces are at most `1 / PIECES_PER_UNIT`).
 pub(crate) const PIECES_PER_UNIT: f64 = 64.0;
-/// Subsamples per side for the mean direction of a rim texel.
-const RIM_SUB: usize = 16;
-
-/// Per-texel tables of a disc layout: exact solid angles and the direction
-/// of each texel (the centre direction, or the mean direction for rim
-/// texels), stored as f32 (the input radiance is f32; a unit vector in f32 is
-/// off by at most 6e-8, far below the projection's discretisation error).
-/// Precomputing them takes the radial map out of the projection's inner loop.
-#[derive(Debug)]
-pub(crate) struct DiscTables {
-    pub n: usize,
-    pub omega: Vec<f64>,
-    pub dirs: Vec<[f32; 3]>,
-}
 
 /// Where a texel lies against the disc.
 #[derive(Clone, Copy, PartialEq, Eq)]
-enum Place {
+pub(super) enum Place {
     Inside,
     Rim,
     Outside,
@@ -73,13 +62,13 @@ enum Place {
 
 /// Texel `(i, j)` in integer disc units (`1 / n`): `[xa, xa + 2] x [ya, ya + 2]`.
 #[derive(Clone, Copy)]
-struct Cell {
-    xa: i64,
-    ya: i64,
+pub(super) struct Cell {
+    pub xa: i64,
+    pub ya: i64,
 }
 
 impl Cell {
-    fn new(n: usize, i: usize, j: usize) -> Self {
+    pub fn new(n: usize, i: usize, j: usize) -> Self {
         let n = n as i64;
         Cell {
             xa: 2 * i as i64 - n,
@@ -102,7 +91,7 @@ impl Cell {
 
     /// Exact, in integers: inside when the far corner is in the disc, outside
     /// when the nearest point is not, else cut by the rim.
-    fn place(self, n: usize) -> Place {
+    pub fn place(self, n: usize) -> Place {
         let n2 = (n * n) as i64;
         let far = |a: i64| a.abs().max((a + 2).abs());
         let near = |a: i64| {
@@ -124,14 +113,14 @@ impl Cell {
 }
 
 /// The edge integrals, one per `(|k|, canonical m)` (see the module notes).
-struct EdgeTable {
+pub(super) struct EdgeTable {
     n: usize,
     cols: usize,
     v: Vec<f64>,
 }
 
 impl EdgeTable {
-    fn new(n: usize, k: &Kernel) -> Self {
+    pub fn new(n: usize, k: &Kernel) -> Self {
         let (x, w) = gauss_legendre(EDGE_NODES);
         let odd = (n % 2) as i64;
         let rows = n / 2 + 1;
@@ -239,7 +228,7 @@ fn gauss_pieces(lo: f64, hi: f64, x: &[f64], w: &[f64], f: impl Fn(f64) -> f64) 
 /// Fills `out` by rows of `len` (`f(row index, row)`), in parallel with the
 /// `parallel` feature; every entry is computed alone, so the result does not
 /// depend on the thread count.
-fn fill_rows<T: Send>(out: &mut [T], len: usize, f: impl Fn(usize, &mut [T]) + Sync) {
+pub(super) fn fill_rows<T: Send>(out: &mut [T], len: usize, f: impl Fn(usize, &mut [T]) + Sync) {
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
@@ -257,13 +246,13 @@ fn fill_rows<T: Send>(out: &mut [T], len: usize, f: impl Fn(usize, &mut [T]) + S
 /// cells, [`Cell::canonical`]), `m x m` with `m = ceil(n / 2)`, indexed by
 /// `((xa + 1) / 2, (ya + 1) / 2)`; every other texel is one of their mirror
 /// images.
-struct Octant {
+pub(super) struct Octant {
     m: usize,
     omega: Vec<f64>,
 }
 
 impl Octant {
-    fn new(n: usize, edges: &EdgeTable) -> Self {
+    pub fn new(n: usize, edges: &EdgeTable) -> Self {
         let m = n.div_ceil(2);
         let odd = (n % 2) as i64;
         let mut omega = vec![0.0; m * m];
@@ -283,7 +272,7 @@ impl Octant {
     }
 
     #[inline]
-    fn get(&self, cell: Cell) -> f64 {
+    pub fn get(&self, cell: Cell) -> f64 {
         let c = cell.canonical();
         let (ix, iy) = (((c.xa + 1) >> 1) as usize, ((c.ya + 1) >> 1) as usize);
         self.omega[ix * self.m + iy]
@@ -295,13 +284,13 @@ impl Octant {
 /// `X^2 + Y^2`), `m x m` indexed by `(|a| / 2, |b| / 2)` with `a, b` the
 /// centre's coordinates in `1 / n`, first index the larger: one evaluation
 /// of the map for eight texels.
-struct Centres {
+pub(super) struct Centres {
     m: usize,
     sc: Vec<(f64, f64)>,
 }
 
 impl Centres {
-    fn new(n: usize, k: &Kernel) -> Self {
+    pub fn new(n: usize, k: &Kernel) -> Self {
         let m = n.div_ceil(2);
         let n2 = (n * n) as f64;
         let odd = (n % 2) as i64;
@@ -325,7 +314,7 @@ impl Centres {
 
     /// The direction of the centre `(a, b) / n`.
     #[inline]
-    fn dir(&self, a: i64, b: i64, nf: f64) -> [f64; 3] {
+    pub fn dir(&self, a: i64, b: i64, nf: f64) -> [f64; 3] {
         let (ia, ib) = (
             (a.unsigned_abs() >> 1) as usize,
             (b.unsigned_abs() >> 1) as usize,
@@ -333,176 +322,6 @@ impl Centres {
         let (s, c) = self.sc[ia.max(ib) * self.m + ia.min(ib)];
         [s * (a as f64 / nf), s * (b as f64 / nf), c]
     }
-}
-
-impl DiscTables {
-    pub fn new(n: usize, map: RadialMap) -> Self {
-        let k = Kernel::new(map);
-        let octant = Octant::new(n, &EdgeTable::new(n, &k));
-        let centres = Centres::new(n, &k);
-        let rim = RimDirs::new(n, &k);
-        let mut omega = vec![0.0; n * n];
-        let mut dirs = vec![[0.0f32; 3]; n * n];
-        let nf = n as f64;
-        let mut rows: Vec<(&mut [f64], &mut [[f32; 3]])> =
-            omega.chunks_mut(n).zip(dirs.chunks_mut(n)).collect();
-        fill_rows(&mut rows, 1, |j, slot| {
-            let (om_row, dir_row) = &mut slot[0];
-            let b = n as i64 - 2 * j as i64 - 1; // Y of the centre, in 1/n
-            for i in 0..n {
-                let cell = Cell::new(n, i, j);
-                let place = cell.place(n);
-                if place == Place::Outside {
-                    continue;
-                }
-                om_row[i] = octant.get(cell);
-                let d = match place {
-                    Place::Rim => rim.get(i, j),
-                    _ => centres.dir(2 * i as i64 + 1 - n as i64, b, nf),
-                };
-                dir_row[i] = [d[0] as f32, d[1] as f32, d[2] as f32];
-            }
-        });
-        drop(rows);
-        Self { n, omega, dirs }
-    }
-
-    #[inline]
-    pub fn direction(&self, x: usize, y: usize) -> Option<[f64; 3]> {
-        let i = y * self.n + x;
-        if self.omega[i] <= 0.0 {
-            return None;
-        }
-        let d = self.dirs[i];
-        Some([d[0] as f64, d[1] as f64, d[2] as f64])
-    }
-
-    /// Row `y` of the direction and solid-angle tables.
-    #[inline]
-    pub fn row(&self, y: usize) -> (&[[f32; 3]], &[f64]) {
-        let r = y * self.n..(y + 1) * self.n;
-        (&self.dirs[r.clone()], &self.omega[r])
-    }
-
-    pub fn for_each_in_row(&self, y: usize, f: &mut dyn FnMut(usize, [f64; 3], f64)) {
-        let (dirs, omega) = self.row(y);
-        for (x, (d, &w)) in dirs.iter().zip(omega.iter()).enumerate() {
-            if w > 0.0 {
-                f(x, [d[0] as f64, d[1] as f64, d[2] as f64], w);
-            }
-        }
-    }
-}
-
-/// Representative directions of the texels the rim cuts: the normalised
-/// solid-angle-weighted mean direction over the part of the texel inside
-/// the disc (16 x 16 subsamples). The centre of such a texel may lie outside
-/// the disc, and near the rim of an angular probe the map is so compressed
-/// that the centre point misrepresents the texel. Computed for the quadrant
-/// `X >= 0, Y >= 0` only; the other three are its mirror images (the sign of
-/// X or Y flips, the maps being radial).
-struct RimDirs {
-    n: usize,
-    /// Per row of the top half, the `(column, direction)` of its rim texels
-    /// in the right half, sorted by column.
-    rows: Vec<Vec<(usize, [f64; 3])>>,
-}
-
-impl RimDirs {
-    fn new(n: usize, k: &Kernel) -> Self {
-        let mut rows = vec![Vec::new(); n.div_ceil(2)];
-        fill_rows(&mut rows, 1, |j, slot| {
-            for i in n / 2..n {
-                let cell = Cell::new(n, i, j);
-                if cell.place(n) == Place::Rim {
-                    if let Some(d) = mean_direction(n, cell, k) {
-                        slot[0].push((i, d));
-                    }
-                }
-            }
-        });
-        Self { n, rows }
-    }
-
-    /// The rim direction of texel `(i, j)`, from its quadrant image.
-    fn get(&self, i: usize, j: usize) -> [f64; 3] {
-        let (iq, jq) = (i.max(self.n - 1 - i), j.min(self.n - 1 - j));
-        let row = &self.rows[jq];
-        let Ok(at) = row.binary_search_by_key(&iq, |e| e.0) else {
-            return [0.0, 0.0, -1.0];
-        };
-        let mut d = row[at].1;
-        if iq != i {
-            d[0] = -d[0];
-        }
-        if jq != j {
-            d[1] = -d[1];
-        }
-        d
-    }
-}
-
-fn mean_direction(n: usize, cell: Cell, k: &Kernel) -> Option<[f64; 3]> {
-    let s = 2.0 / n as f64;
-    let (xa, ya) = (cell.xa as f64 / n as f64, cell.ya as f64 / n as f64);
-    let mut acc = [0.0f64; 3];
-    for sj in 0..RIM_SUB {
-        let yy = ya + (sj as f64 + 0.5) * s / RIM_SUB as f64;
-        for si in 0..RIM_SUB {
-            let xx = xa + (si as f64 + 0.5) * s / RIM_SUB as f64;
-            let u = xx * xx + yy * yy;
-            if u >= 1.0 {
-                continue;
-            }
-            let g = k.g(u);
-            let d = k.dir(xx, yy, u);
-            for c in 0..3 {
-                acc[c] += g * d[c];
-            }
-        }
-    }
-    let len = (acc[0] * acc[0] + acc[1] * acc[1] + acc[2] * acc[2]).sqrt();
-    (len > 0.0).then(|| [acc[0] / len, acc[1] / len, acc[2] / len])
-}
-
-/// Length (in radians) of the unit circle inside the rectangle
-/// `[xa, xb] x [ya, yb]`.
-pub(crate) fn rim_arc(xa: f64, xb: f64, ya: f64, yb: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let corners = [(xa, ya), (xa, yb), (xb, ya), (xb, yb)];
-    if corners.iter().all(|&(x, y)| x * x + y * y < 1.0) {
-        return 0.0;
-    }
-    let mut ang: Vec<f64> = Vec::with_capacity(10);
-    for x in [xa, xb] {
-        if x.abs() <= 1.0 {
-            let a = x.acos();
-            ang.push(a);
-            ang.push(TAU - a);
-        }
-    }
-    for y in [ya, yb] {
-        if y.abs() <= 1.0 {
-            let a = y.asin();
-            ang.push(a.rem_euclid(TAU));
-            ang.push((PI - a).rem_euclid(TAU));
-        }
-    }
-    ang.push(0.0);
-    ang.push(TAU);
-    ang.sort_by(f64::total_cmp);
-    let mut arc = 0.0;
-    for w in ang.windows(2) {
-        let (a, b) = (w[0], w[1]);
-        if b - a <= 0.0 {
-            continue;
-        }
-        let (s, c) = (0.5 * (a + b)).sin_cos();
-        if c >= xa && c <= xb && s >= ya && s <= yb {
-            arc += b - a;
-        }
-    }
-    arc
 }
 
 #[cfg(test)]

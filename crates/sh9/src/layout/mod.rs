@@ -8,6 +8,8 @@
 
 mod cube;
 mod disc;
+mod disc_rim;
+mod disc_rows;
 mod disc_tables;
 pub mod latlong;
 mod names;

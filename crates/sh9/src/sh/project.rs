@@ -19,7 +19,7 @@ use super::latlong::{LatLongTables, PRIMED_TO_PROBE};
 use super::legendre::tri_len;
 use super::{check_bands, n_coeffs, rotate, BandsError, ShN};
 use crate::image::ImageView;
-use crate::layout::{EnvLayout, Layout};
+use crate::layout::{DiscLayout, EnvLayout, Layout};
 use crate::projection::{project_detailed, rows_reduce_with};
 
 type Sums = Vec<[f64; 3]>;
@@ -97,12 +97,7 @@ fn project_bands(img: &ImageView, layout: &EnvLayout, bands: usize, lo: usize) -
         }
         EnvLayout::Angular(d) | EnvLayout::MirrorBall(d) => {
             let basis = Basis::new(bands);
-            rows_reduce_with(
-                img.height,
-                |y| table_row(img, d.row_tables(y), y, &basis, lo),
-                zero,
-                merge,
-            )
+            rows_reduce_with(img.height, |y| disc_row(img, d, y, &basis, lo), zero, merge)
         }
         EnvLayout::Cube(c) => {
             let basis = Basis::new(bands);
@@ -177,23 +172,16 @@ impl<'a> TexelAcc<'a> {
 }
 
 /// One row of a disc layout from its direction and solid-angle tables.
-fn table_row(
-    img: &ImageView,
-    (dirs, omega): (&[[f32; 3]], &[f64]),
-    y: usize,
-    basis: &Basis,
-    lo: usize,
-) -> Sums {
+fn disc_row(img: &ImageView, disc: &DiscLayout, y: usize, basis: &Basis, lo: usize) -> Sums {
     let mut acc = TexelAcc::new(basis, lo);
-    for ((d, &w), p) in dirs
-        .iter()
-        .zip(omega.iter())
-        .zip(img.row(y).chunks_exact(3))
-    {
-        if w > 0.0 {
-            acc.add([d[0] as f64, d[1] as f64, d[2] as f64], w, p);
-        }
-    }
+    let row = img.row(y);
+    disc.visit_row(y, |x, d, w| {
+        acc.add(
+            [d[0] as f64, d[1] as f64, d[2] as f64],
+            w,
+            &row[3 * x..3 * x + 3],
+        );
+    });
     acc.finish()
 }
 
