@@ -13,8 +13,9 @@ use crate::basis::{self, BasisConsts, N_COEFFS};
 use crate::coeffs::ShCoeffs;
 use crate::error::Error;
 use crate::image::ImageView;
-use crate::layout::{DiscLayout, EnvLayout, LatLong, Layout};
+use crate::layout::{EnvLayout, LatLong, Layout};
 
+mod disc;
 mod stream;
 pub use stream::StreamProjector;
 
@@ -121,7 +122,7 @@ pub fn project_detailed(img: &ImageView, layout: &EnvLayout) -> Result<Projectio
 pub(crate) fn row_sum(layout: &EnvLayout, row: &[f32], y: usize) -> Accumulator {
     match layout {
         EnvLayout::LatLong(ll) => latlong_row(row, ll, y),
-        EnvLayout::Angular(d) | EnvLayout::MirrorBall(d) => disc_row(row, d, y),
+        EnvLayout::Angular(d) | EnvLayout::MirrorBall(d) => disc::disc_row(row, d, y),
         EnvLayout::Cube(c) => {
             let mut acc = Accumulator::new();
             c.visit_row(y, |x, d, w| {
@@ -261,18 +262,6 @@ pub(crate) fn block_sum<T>(
 ) -> T {
     let end = ((b + 1) * ROWS_PER_TASK).min(h);
     (b * ROWS_PER_TASK..end).map(f).fold(zero(), merge)
-}
-
-/// One row of a disc layout from its precomputed direction and
-/// solid-angle tables: a monomorphic loop, no per-texel dynamic call.
-fn disc_row(row: &[f32], disc: &DiscLayout, y: usize) -> Accumulator {
-    let mut acc = Accumulator::new();
-    disc.visit_row(y, |x, d, w| {
-        let p = &row[3 * x..3 * x + 3];
-        let d = [d[0] as f64, d[1] as f64, d[2] as f64];
-        acc.add(d, w, [p[0] as f64, p[1] as f64, p[2] as f64]);
-    });
-    acc
 }
 
 fn generic_row(img: &ImageView, layout: &(impl Layout + ?Sized), y: usize) -> Accumulator {

@@ -43,6 +43,15 @@ impl DiscLayout {
     pub fn visit_row(&self, y: usize, f: impl FnMut(usize, [f32; 3], f64)) {
         self.tables.visit_row(y, f)
     }
+
+    /// Row `y` by pairs of texels mirrored in `X = 0` (same solid angle,
+    /// directions that differ in the sign of x): `f(x_left, x_right,
+    /// direction of x_right, solid_angle)`, `x_left == x_right` for the
+    /// centre column of an odd side. For kernels that use the symmetry.
+    #[inline]
+    pub fn visit_pairs(&self, y: usize, f: impl FnMut(usize, usize, [f32; 3], f64)) {
+        self.tables.visit_pairs(y, f)
+    }
 }
 
 /// Pixel coordinates of disc point `(X, Y)`.

@@ -150,6 +150,26 @@ impl DiscTables {
         }
     }
 
+    /// Visits row `y` by mirror pairs, for the projection: `f(xl, xr, d,
+    /// w)` for each pair of texels `xl < xr` mirrored in `X = 0`, `d` the
+    /// direction of `xr` (that of `xl` is `d` with `-d[0]`, the same solid
+    /// angle `w > 0`), and with `xl == xr` for the centre column of an odd
+    /// side; from the centre outwards.
+    #[inline]
+    pub fn visit_pairs(&self, y: usize, mut f: impl FnMut(usize, usize, [f32; 3], f64)) {
+        let (q, fy) = self.fold_row(y);
+        let len = self.len[q];
+        let r = q * self.m..q * self.m + len;
+        let (om, dirs) = (&self.omega[r.clone()], &self.dirs[r]);
+        let sy = |v: f32| if fy { -v } else { v };
+        let left = self.n - 1 - self.h;
+        for (p, (&w, d)) in om.iter().zip(dirs).enumerate() {
+            if w > 0.0 {
+                f(left - p, self.h + p, [d[0], sy(d[1]), d[2]], w);
+            }
+        }
+    }
+
     pub fn for_each_in_row(&self, y: usize, f: &mut dyn FnMut(usize, [f64; 3], f64)) {
         self.visit_row(y, |x, d, w| {
             f(x, [d[0] as f64, d[1] as f64, d[2] as f64], w)
@@ -203,6 +223,17 @@ mod tests {
                         want.push((i, d, w));
                     }
                     assert_eq!(seen, want, "{map:?} n {n} row {j}");
+                    // The pairs and the centre column are the same texels.
+                    let mut paired = Vec::new();
+                    t.visit_pairs(j, |xl, xr, d, w| {
+                        assert_eq!(xl, n - 1 - xr);
+                        if xl != xr {
+                            paired.push((xl, [-d[0], d[1], d[2]], w));
+                        }
+                        paired.push((xr, d, w));
+                    });
+                    paired.sort_by_key(|e| e.0);
+                    assert_eq!(paired, want, "{map:?} n {n} row {j} (pairs)");
                 }
             }
         }
