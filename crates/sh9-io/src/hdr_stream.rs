@@ -146,6 +146,16 @@ impl RowSource for HdrRows {
         (self.header.width, self.header.height)
     }
 
+    /// RGBE samples are `mantissa * 2^(e - 136)` with unsigned 8-bit
+    /// mantissas and a finite table ([`hdr::exponent_table`]): finite and
+    /// non-negative. Dividing out the header's EXPOSURE (positive) keeps
+    /// them non-negative, and a pixel it makes infinite fails the decode
+    /// in [`RowSource::finish`] (the whole decoder's error), before the
+    /// policy's decisions.
+    fn clean(&self) -> bool {
+        true
+    }
+
     /// Scanlines as the whole decoder leaves them (flipped, EXPOSURE
     /// divided out).
     fn next_rows(&mut self, max_rows: usize, out: &mut Vec<f32>) -> Result<Option<usize>, IoError> {

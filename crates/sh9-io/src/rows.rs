@@ -27,6 +27,13 @@ pub(crate) trait RowSource: Send {
     /// each row comes once.
     fn next_rows(&mut self, max_rows: usize, out: &mut Vec<f32>) -> Result<Option<usize>, IoError>;
 
+    /// Whether every sample handed out is finite and non-negative whenever
+    /// the decode as a whole succeeds (then the pixel policy need not scan
+    /// the rows: it would find nothing).
+    fn clean(&self) -> bool {
+        false
+    }
+
     /// After the last row: the whole decoder's notes, in its order, or the
     /// error it gives only at the end.
     fn finish(self: Box<Self>) -> Result<Vec<String>, IoError>;

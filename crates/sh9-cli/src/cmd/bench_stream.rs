@@ -5,6 +5,7 @@
 use crate::cmd::bench::median_ms;
 use crate::error::{CliError, Result};
 use sh9::projection::StreamProjector;
+use sh9::Layout;
 use sh9_io::env::{stream_env, LoadOptions, Source};
 use std::path::{Path, PathBuf};
 
@@ -40,10 +41,14 @@ pub fn resample(files: &[PathBuf], (w, h): (usize, usize), out: &Path) -> Result
     Ok(())
 }
 
-/// Medians of the streaming load per file: rows dropped, rows projected.
+/// Medians of the streaming load per file: a plain read of the file, the
+/// decode with the rows dropped, the projection alone (a block fed at every
+/// row, no decode), and the decode with the streamed projection. The two
+/// run on two threads, so on an idle machine the last tends to
+/// max(decode, projection): the bound column.
 pub fn table(files: &[PathBuf], repeats: usize) -> Result<()> {
-    println!("| file | size | streamed | decode alone ms | decode + project ms | ratio |");
-    println!("|---|---|---|---|---|---|");
+    println!("| file | size | streamed | read ms | decode alone ms | project alone ms | decode + project ms | ratio | bound max(decode, project)/decode |");
+    println!("|---|---|---|---|---|---|---|---|---|");
     let opts = LoadOptions {
         limits: sh9_io::Limits {
             max_pixels: u64::MAX,
@@ -51,19 +56,25 @@ pub fn table(files: &[PathBuf], repeats: usize) -> Result<()> {
         ..Default::default()
     };
     for f in files {
+        let read = median_ms(repeats, || {
+            std::hint::black_box(std::fs::read(f).map(|b| b.len()).unwrap_or(0));
+        });
         let mut info = None;
         let decode = median_ms(repeats, || {
             let env = stream_env(Source::Path(f), &opts, &mut |_, _, rows| {
                 std::hint::black_box(rows);
             });
-            info = env.ok().map(|e| (e.width, e.height, e.streamed));
+            info = env.ok();
         });
-        let Some((w, h, streamed)) = info else {
+        let Some(env) = info else {
             return Err(CliError::runtime(format!(
                 "{}: cannot be loaded",
                 f.display()
             )));
         };
+        let project = median_ms(repeats, || {
+            std::hint::black_box(project_alone(&env.layout));
+        });
         let full = median_ms(repeats, || {
             let mut proj: Option<StreamProjector> = None;
             let _ = stream_env(Source::Path(f), &opts, &mut |layout, y0, rows| {
@@ -73,12 +84,31 @@ pub fn table(files: &[PathBuf], repeats: usize) -> Result<()> {
             std::hint::black_box(proj.map(|p| p.finish()));
         });
         println!(
-            "| {} | {w}x{h} | {streamed} | {decode:.1} | {full:.1} | {:.2} |",
+            "| {} | {}x{} | {} | {read:.1} | {decode:.1} | {project:.1} | {full:.1} | {:.2} | {:.2} |",
             f.display(),
-            full / decode
+            env.width,
+            env.height,
+            env.streamed,
+            full / decode,
+            decode.max(project) / decode
         );
     }
     Ok(())
+}
+
+/// The streamed projection's work on its own: one block of
+/// [`sh9_io::env::STREAM_ROWS`] rows fed at every row of the layout (the
+/// arithmetic does not depend on the values).
+fn project_alone(layout: &sh9::layout::EnvLayout) -> Option<sh9::projection::Projection> {
+    let (w, h) = (layout.width(), layout.height());
+    let rows = sh9_io::env::STREAM_ROWS;
+    let block = vec![0.5f32; 3 * w * rows];
+    let mut proj = StreamProjector::new(layout.clone());
+    for y0 in (0..h).step_by(rows) {
+        let k = rows.min(h - y0);
+        proj.feed(y0, &block[..3 * w * k]).ok()?;
+    }
+    proj.finish().ok()
 }
 
 #[cfg(test)]

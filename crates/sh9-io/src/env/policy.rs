@@ -192,13 +192,19 @@ impl RowPolicy {
         }
     }
 
-    /// Polices rows starting at image row `y0`, in place.
-    pub fn rows(&mut self, y0: usize, data: &mut [f32]) {
-        let r = match self.policy {
-            PixelPolicy::Sanitize => crate::validate::sanitize_rows(data, self.width),
-            PixelPolicy::Refuse => crate::validate::scan(data, self.width),
-        };
-        self.report.add_rows(&r, y0);
+    /// Polices rows starting at image row `y0`, in place. `clean`: the
+    /// decoder guarantees every sample finite and non-negative (Radiance
+    /// RGBE: unsigned mantissas times a finite power of two), so the scan
+    /// would find nothing and is skipped; the exposure is still applied
+    /// and checked.
+    pub fn rows(&mut self, y0: usize, data: &mut [f32], clean: bool) {
+        if !clean {
+            let r = match self.policy {
+                PixelPolicy::Sanitize => crate::validate::sanitize_rows(data, self.width),
+                PixelPolicy::Refuse => crate::validate::scan(data, self.width),
+            };
+            self.report.add_rows(&r, y0);
+        }
         if self.exposure != 1.0 {
             let s = self.exposure as f32;
             for v in data.iter_mut() {

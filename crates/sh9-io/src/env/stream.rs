@@ -136,21 +136,26 @@ fn stream_rows(
     } = open;
     let (width, height) = src.size();
     let mut policy = RowPolicy::new(opts.pixels, opts.exposure, width);
-    // Decoding runs on its own thread, a block or two ahead of the policy
-    // and the consumer (the projection), so the two overlap; at most four
-    // blocks are alive (one decoding, two queued, one consumed); an error
-    // ends the stream.
+    // Decoding and the policy run on their own thread, a block or two
+    // ahead of the consumer (the projection), so the two overlap; the
+    // consumer sends each block back to be decoded into again (no fresh
+    // allocation, zeroing or page faults per block). At most four blocks
+    // are alive (one decoding, two queued, one consumed); an error ends
+    // the stream.
     let (send, recv) = std::sync::mpsc::sync_channel::<Result<(usize, Vec<f32>), IoError>>(2);
+    let (give_back, take_back) = std::sync::mpsc::channel::<Vec<f32>>();
     let finished = std::thread::scope(|scope| {
+        let clean = src.clean();
         let decoder = scope.spawn(move || loop {
-            let mut block = Vec::new();
+            let mut block = take_back.try_recv().unwrap_or_default();
             match src.next_rows(STREAM_ROWS, &mut block) {
                 Ok(Some(y0)) => {
+                    policy.rows(y0, &mut block, clean);
                     if send.send(Ok((y0, block))).is_err() {
                         return None;
                     }
                 }
-                Ok(None) => return Some(src),
+                Ok(None) => return Some((src, policy)),
                 Err(e) => {
                     let _ = send.send(Err(e));
                     return None;
@@ -158,13 +163,13 @@ fn stream_rows(
             }
         });
         for item in recv {
-            let (y0, mut block) = item?;
-            policy.rows(y0, &mut block);
+            let (y0, block) = item?;
             rows(&layout, y0, &block);
+            let _ = give_back.send(block);
         }
         Ok::<_, IoError>(decoder.join().ok().flatten())
     })?;
-    let Some(src) = finished else {
+    let Some((src, policy)) = finished else {
         let fmt = format.unwrap_or(Format::Hdr);
         return Err(IoError::corrupt(&name, fmt, "the decoder stopped early").into());
     };
