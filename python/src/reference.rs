@@ -10,23 +10,27 @@ use crate::project::warn_all;
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use sh9::frame::{mat3_mul_vec, transpose};
-use sh9::reference::{irradiance_at_with, Texels};
+use sh9::reference::Source;
 use sh9::ImageView;
 use std::sync::atomic::Ordering;
 
 /// Irradiance by brute force: for each normal n, the sum over every texel t
 /// of the map of ``L(t) max(n . l_t, 0) dOmega_t`` (texel-centre direction
-/// ``l_t``, exact texel solid angle), ``sh9::reference``. Cost O(T S) for T
-/// normals and S texels (about 0.5 ns per pair and core): the ground truth
-/// that ``irradiance(project(image), normals)`` approximates.
+/// ``l_t``, exact texel solid angle), ``sh9::reference``: the ground truth
+/// that ``irradiance(project(image), normals)`` approximates. A latlong map
+/// is summed row by row, O(T H) for T normals and H rows (each row's part
+/// is three prefix-sum differences over one arc of columns, in float64:
+/// rounding below about 1e-11 of ``sum |L| dOmega``); other layouts texel by
+/// texel, O(T S) for S texels (about 0.5 ns per pair and core).
 ///
 /// ``image``: ``(H, W, 3)`` linear RGB (as for ``project``: float32 read in
 /// place, float64/float16 converted; NaN/Inf refused unless
 /// ``sanitize=True``). ``layout``: a layout name or ``None`` to detect it.
 /// ``normals``: ``(..., 3)``, normalised first, in ``frame`` (``"probe"``
 /// default, or ``"threejs"``). Returns float64 ``(..., 3)`` irradiance E
-/// (radiance unit x sr). Sums are formed in float32 per block and float64
-/// across blocks (relative rounding below about 4e-6 of ``sum L dOmega``).
+/// (radiance unit x sr). On the texel-by-texel path sums are formed in
+/// float32 per block and float64 across blocks (relative rounding below
+/// about 4e-6 of ``sum L dOmega``).
 /// The GIL is released; Ctrl-C stops it (``KeyboardInterrupt``).
 #[pyfunction]
 #[pyo3(signature = (image, layout, normals, frame="probe", sanitize=false))]
@@ -51,7 +55,7 @@ pub fn reference_irradiance<'py>(
     let nd = nro.as_slice()?;
     let name = "image";
     let mut warnings = Vec::new();
-    let prep = py.detach(|| -> Result<(Texels<f32>, Vec<[f64; 3]>)> {
+    let prep = py.detach(|| -> Result<(Source, Vec<[f64; 3]>)> {
         let dirs = nd
             .chunks_exact(3)
             .enumerate()
@@ -64,12 +68,12 @@ pub fn reference_irradiance<'py>(
             let mut img = sh9_io::Image::from_data(w, h, data.to_vec())
                 .ok_or_else(|| Error::value("internal: image size"))?;
             sanitize_image(name, &mut img, &mut warnings);
-            Texels::from_image(
+            Source::from_image(
                 &ImageView::new(w, h, &img.data).map_err(Error::value)?,
                 &layout,
             )
         } else {
-            Texels::from_image(&ImageView::new(w, h, data).map_err(Error::value)?, &layout)
+            Source::from_image(&ImageView::new(w, h, data).map_err(Error::value)?, &layout)
         }
         .map_err(Error::value)?;
         Ok((texels, dirs))
@@ -78,7 +82,7 @@ pub fn reference_irradiance<'py>(
     let (texels, dirs) = prep;
     let e = background::run(
         py,
-        |cancel| irradiance_at_with(&texels, &dirs, &|_| !cancel.load(Ordering::Relaxed)),
+        |cancel| texels.irradiance_at_with(&dirs, &|_| !cancel.load(Ordering::Relaxed)),
         |_, _| Ok(()),
     )?;
     // Cancelled only on Ctrl-C, which `run` has already raised.

@@ -10,7 +10,7 @@ use crate::input::{load_env, parse_layout, EnvArgs, EnvInput};
 use clap::{Args as ClapArgs, ValueEnum};
 use sh9::irrmap::{self, Quantity};
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
-use sh9::reference::{self, Cancelled, Texels};
+use sh9::reference::{self, Cancelled, Source};
 use sh9_io::{Image, SaveOptions, ToneMap};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -222,7 +222,7 @@ pub struct BruteForce {
 /// progress bar when `show` (Ctrl-C ends the process: crate::signals).
 pub fn brute_force(input: &EnvInput, out: &EnvLayout, show: bool) -> Result<BruteForce> {
     let t0 = Instant::now();
-    let texels = Texels::<f32>::from_image(&input.view(), &input.layout)
+    let texels = Source::from_image(&input.view(), &input.layout)
         .map_err(|e| CliError::runtime(format!("{}: {e}", input.name)))?;
     let setup_s = t0.elapsed().as_secs_f64();
     let normals = reference::map_normals(out).0.len();

@@ -1,13 +1,5 @@
-//! The brute-force ("standard method") irradiance that RH2001 compares its
-//! nine coefficients against: for every normal n, the hemispherical integral
-//! over every input texel,
-//!
-//! `E(n) = sum over texels t of L(t) max(n . l_t, 0) dOmega_t`,
-//!
-//! with `l_t` the texel-centre direction and `dOmega_t` the texel's exact
-//! solid angle ([`crate::layout`]). This is the midpoint rule over the
-//! texels, the same discretisation RH2001 (section 3) used for its
-//! reference maps; cost O(T S) for T normals and S input texels.
+//! The direct brute-force sum, texel by texel (every input layout): cost
+//! O(T S) for T normals and S input texels.
 //!
 //! Layout of the work: the texels are precomputed once as
 //! `w_t = l_t dOmega_t` and `L_t` in chunks of [`LANES`] (structure of arrays
@@ -29,6 +21,7 @@
 //! tests and for the benchmark that measured the choice (2.5x slower; see
 //! docs/irradiance.md).
 
+use super::Cancelled;
 use crate::error::Error;
 use crate::image::ImageView;
 use crate::layout::{EnvLayout, Layout};
@@ -205,18 +198,6 @@ fn task<T: Real>(texels: &Texels<T>, normals: &[[f64; 3]], out: &mut [[f64; 3]])
     }
 }
 
-/// The brute-force sum was stopped by the progress callback.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Cancelled;
-
-impl std::fmt::Display for Cancelled {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("cancelled")
-    }
-}
-
-impl std::error::Error for Cancelled {}
-
 /// Irradiance E(n) (input radiance x sr) at each unit normal, by the
 /// brute-force sum, calling `progress(k)` after each task of `k` normals;
 /// when it returns `false` the remaining tasks are skipped and the result
@@ -274,68 +255,4 @@ pub fn irradiance_at<T: Real>(texels: &Texels<T>, normals: &[[f64; 3]]) -> Vec<[
 /// The `f64` kernel (same algorithm, `f64` texels), for tests and benchmarks.
 pub fn irradiance_at_f64(texels: &Texels<f64>, normals: &[[f64; 3]]) -> Vec<[f64; 3]> {
     irradiance_at(texels, normals)
-}
-
-/// Brute-force irradiance of the map `img` (laid out as `layout`) at each
-/// unit normal, in the frame of the layout (sh9's canonical frame).
-///
-/// # Errors
-/// [`Error::ImageLayoutMismatch`] when `img` is not the size of `layout`.
-pub fn reference_irradiance(
-    img: &ImageView,
-    layout: &EnvLayout,
-    normals: &[[f64; 3]],
-) -> Result<Vec<[f64; 3]>, Error> {
-    let t = Texels::<f32>::from_image(img, layout)?;
-    Ok(irradiance_at(&t, normals))
-}
-
-/// The unit normals of an output map's texels: `(texel index y * w + x,
-/// direction)` for every texel that holds a direction and a non-zero solid
-/// angle.
-pub fn map_normals(out: &EnvLayout) -> (Vec<usize>, Vec<[f64; 3]>) {
-    let w = out.width();
-    let mut idx = Vec::new();
-    let mut dirs = Vec::new();
-    for y in 0..out.height() {
-        out.for_each_in_row(y, &mut |x, d, _| {
-            idx.push(y * w + x);
-            dirs.push(d);
-        });
-    }
-    (idx, dirs)
-}
-
-/// Brute-force irradiance map: E at every texel of the layout `out`, row
-/// major, `[0, 0, 0]` where `out` holds no direction, with progress and
-/// cancellation as in [`irradiance_at_with`].
-///
-/// # Errors
-/// [`Cancelled`] when `progress` returned `false`.
-pub fn reference_map_with(
-    texels: &Texels<f32>,
-    out: &EnvLayout,
-    progress: &(dyn Fn(usize) -> bool + Sync),
-) -> Result<Vec<[f64; 3]>, Cancelled> {
-    let (idx, dirs) = map_normals(out);
-    let e = irradiance_at_with(texels, &dirs, progress)?;
-    let mut map = vec![[0.0; 3]; out.width() * out.height()];
-    for (i, v) in idx.into_iter().zip(e) {
-        map[i] = v;
-    }
-    Ok(map)
-}
-
-/// Brute-force irradiance map of `img` in the layout `out` (see
-/// [`reference_map_with`]).
-///
-/// # Errors
-/// [`Error::ImageLayoutMismatch`] when `img` is not the size of `layout`.
-pub fn reference_map(
-    img: &ImageView,
-    layout: &EnvLayout,
-    out: &EnvLayout,
-) -> Result<Vec<[f64; 3]>, Error> {
-    let t = Texels::<f32>::from_image(img, layout)?;
-    Ok(reference_map_with(&t, out, &|_| true)?)
 }

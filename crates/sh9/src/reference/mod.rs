@@ -1,0 +1,185 @@
+//! The brute-force ("standard method") irradiance that RH2001 compares its
+//! nine coefficients against: for every normal n, the hemispherical integral
+//! over every input texel,
+//!
+//! `E(n) = sum over texels t of L(t) max(n . l_t, 0) dOmega_t`,
+//!
+//! with `l_t` the texel-centre direction and `dOmega_t` the texel's exact
+//! solid angle ([`crate::layout`]). This is the midpoint rule over the
+//! texels, the same discretisation RH2001 (section 3) used for its
+//! reference maps. It is computed exactly on the discrete input (no
+//! sampling), by one of two paths that [`Source::from_image`] picks:
+//!
+//! - **latlong input** ([`arcs`]): each input row's part of the sum is three
+//!   range sums over one arc of columns, O(1) per (normal, row) from prefix
+//!   sums in `f64`; cost O(T H) for T normals and H rows, any output layout.
+//! - **every other input layout** (cube crosses and faces, angular, mirror
+//!   ball: rows without one polar angle) ([`texels`]): the direct sum over
+//!   the texels, vectorised in `f32` lanes, cost O(T S) for S texels.
+
+pub mod arcs;
+pub mod texels;
+
+pub use arcs::LatLongRows;
+pub use texels::{
+    irradiance_at, irradiance_at_f64, irradiance_at_with, Chunk, Real, Texels, CHUNKS_PER_BLOCK,
+    LANES, NORMALS_PER_TASK,
+};
+
+use crate::error::Error;
+use crate::image::ImageView;
+use crate::layout::{EnvLayout, Layout};
+
+/// The brute-force sum was stopped by the progress callback.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Cancelled;
+
+impl std::fmt::Display for Cancelled {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("cancelled")
+    }
+}
+
+impl std::error::Error for Cancelled {}
+
+/// An input map prepared for the brute-force sum, on the fastest exact path
+/// its layout allows.
+#[derive(Clone, Debug)]
+pub enum Source {
+    /// A latlong input: row by row ([`arcs`]).
+    LatLong(LatLongRows),
+    /// Any other layout: texel by texel ([`texels`]).
+    Texels(Texels<f32>),
+}
+
+impl Source {
+    /// `img` laid out as `layout`.
+    ///
+    /// # Errors
+    /// [`Error::ImageLayoutMismatch`] when the image and layout sizes differ.
+    pub fn from_image(img: &ImageView, layout: &EnvLayout) -> Result<Self, Error> {
+        Error::check_image_layout(img, layout)?;
+        Ok(match layout {
+            EnvLayout::LatLong(l) => Source::LatLong(LatLongRows::new(img, l)),
+            _ => Source::Texels(Texels::from_image(img, layout)?),
+        })
+    }
+
+    /// `img` laid out as `layout`, always on the texel-by-texel path (the
+    /// plain sum, for comparisons and benchmarks).
+    ///
+    /// # Errors
+    /// [`Error::ImageLayoutMismatch`] when the image and layout sizes differ.
+    pub fn texels(img: &ImageView, layout: &EnvLayout) -> Result<Self, Error> {
+        Ok(Source::Texels(Texels::from_image(img, layout)?))
+    }
+
+    /// Number of input texels with a non-zero solid angle (S).
+    pub fn len(&self) -> usize {
+        match self {
+            Source::LatLong(r) => r.len(),
+            Source::Texels(t) => t.len(),
+        }
+    }
+
+    /// True when no texel has a non-zero solid angle.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The path's name, as outputs report it: `"latlong rows"` or `"texels"`.
+    pub fn path(&self) -> &'static str {
+        match self {
+            Source::LatLong(_) => "latlong rows",
+            Source::Texels(_) => "texels",
+        }
+    }
+
+    /// Irradiance E(n) (input radiance x sr) at each unit normal, with
+    /// progress and cancellation as in [`irradiance_at_with`]. The result is
+    /// the same on any thread count.
+    ///
+    /// # Errors
+    /// [`Cancelled`] when `progress` returned `false`.
+    pub fn irradiance_at_with(
+        &self,
+        normals: &[[f64; 3]],
+        progress: &(dyn Fn(usize) -> bool + Sync),
+    ) -> Result<Vec<[f64; 3]>, Cancelled> {
+        match self {
+            Source::LatLong(r) => r.irradiance_at_with(normals, progress),
+            Source::Texels(t) => irradiance_at_with(t, normals, progress),
+        }
+    }
+
+    /// [`Source::irradiance_at_with`] without progress reporting.
+    pub fn irradiance_at(&self, normals: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        match self.irradiance_at_with(normals, &|_| true) {
+            Ok(v) => v,
+            Err(Cancelled) => unreachable!("the progress callback never cancels"),
+        }
+    }
+}
+
+/// Brute-force irradiance of the map `img` (laid out as `layout`) at each
+/// unit normal, in the frame of the layout (sh9's canonical frame).
+///
+/// # Errors
+/// [`Error::ImageLayoutMismatch`] when `img` is not the size of `layout`.
+pub fn reference_irradiance(
+    img: &ImageView,
+    layout: &EnvLayout,
+    normals: &[[f64; 3]],
+) -> Result<Vec<[f64; 3]>, Error> {
+    Ok(Source::from_image(img, layout)?.irradiance_at(normals))
+}
+
+/// The unit normals of an output map's texels: `(texel index y * w + x,
+/// direction)` for every texel that holds a direction and a non-zero solid
+/// angle.
+pub fn map_normals(out: &EnvLayout) -> (Vec<usize>, Vec<[f64; 3]>) {
+    let w = out.width();
+    let mut idx = Vec::new();
+    let mut dirs = Vec::new();
+    for y in 0..out.height() {
+        out.for_each_in_row(y, &mut |x, d, _| {
+            idx.push(y * w + x);
+            dirs.push(d);
+        });
+    }
+    (idx, dirs)
+}
+
+/// Brute-force irradiance map: E at every texel of the layout `out`, row
+/// major, `[0, 0, 0]` where `out` holds no direction, with progress and
+/// cancellation as in [`irradiance_at_with`].
+///
+/// # Errors
+/// [`Cancelled`] when `progress` returned `false`.
+pub fn reference_map_with(
+    source: &Source,
+    out: &EnvLayout,
+    progress: &(dyn Fn(usize) -> bool + Sync),
+) -> Result<Vec<[f64; 3]>, Cancelled> {
+    let (idx, dirs) = map_normals(out);
+    let e = source.irradiance_at_with(&dirs, progress)?;
+    let mut map = vec![[0.0; 3]; out.width() * out.height()];
+    for (i, v) in idx.into_iter().zip(e) {
+        map[i] = v;
+    }
+    Ok(map)
+}
+
+/// Brute-force irradiance map of `img` in the layout `out` (see
+/// [`reference_map_with`]).
+///
+/// # Errors
+/// [`Error::ImageLayoutMismatch`] when `img` is not the size of `layout`.
+pub fn reference_map(
+    img: &ImageView,
+    layout: &EnvLayout,
+    out: &EnvLayout,
+) -> Result<Vec<[f64; 3]>, Error> {
+    let s = Source::from_image(img, layout)?;
+    Ok(reference_map_with(&s, out, &|_| true)?)
+}

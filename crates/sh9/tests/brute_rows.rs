@@ -1,0 +1,203 @@
+//! The latlong row-by-row brute force (`sh9::reference::arcs`) against the
+//! plain sum over every texel, written out here in `f64` from the layout's
+//! texel directions and solid angles (not from the code under test).
+//!
+//! Tolerance: the module's rounding bound is about `6 W 2^-53 Phi`
+//! (`Phi = sum |L| dOmega`), 1e-13 Phi at the widths used here, and the
+//! plain `f64` loop itself rounds by up to about `S 2^-53 Phi` (S <= 32768:
+//! 4e-12 Phi). So every case asserts `|E_rows - E_plain| <= 1e-11 Phi`, far
+//! inside the 1e-5 the issue asks for (the `f32` texel kernel's own bound is
+//! 4e-6 Phi), and the real probe also per normal relative to E itself.
+
+use sh9::layout::{EnvLayout, Layout, LayoutKind};
+use sh9::reference::{reference_map, Cancelled, Source};
+use sh9::ImageView;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+fn layout(kind: LayoutKind, size: usize) -> EnvLayout {
+    EnvLayout::with_size(kind, size).unwrap()
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The plain sum `sum_t L_t max(0, n . l_t) dOmega_t` per normal, and
+/// `Phi = sum |L| dOmega` per channel.
+fn plain(img: &ImageView, l: &EnvLayout, normals: &[[f64; 3]]) -> (Vec<[f64; 3]>, [f64; 3]) {
+    let mut e = vec![[0.0; 3]; normals.len()];
+    let mut phi = [0.0; 3];
+    for y in 0..l.height() {
+        for x in 0..l.width() {
+            let (Some(d), w) = (l.texel_direction(x, y), l.texel_solid_angle(x, y)) else {
+                continue;
+            };
+            let p = img.pixel(x, y).map(|v| v as f64);
+            for ch in 0..3 {
+                phi[ch] += p[ch].abs() * w;
+            }
+            for (n, s) in normals.iter().zip(e.iter_mut()) {
+                let c = dot(*n, d).max(0.0) * w;
+                for ch in 0..3 {
+                    s[ch] += c * p[ch];
+                }
+            }
+        }
+    }
+    (e, phi)
+}
+
+/// Largest `|a - b| / Phi` over normals and channels.
+fn worst(a: &[[f64; 3]], b: &[[f64; 3]], phi: [f64; 3]) -> f64 {
+    let mut m: f64 = 0.0;
+    for (x, y) in a.iter().zip(b) {
+        for ch in 0..3 {
+            m = m.max((x[ch] - y[ch]).abs() / phi[ch]);
+        }
+    }
+    m
+}
+
+/// Normals that probe the arc logic: the poles, the equator, directions at
+/// column centres and column edges of the input, and a Fibonacci set.
+fn test_normals(input_w: usize) -> Vec<[f64; 3]> {
+    let mut v = vec![[0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]];
+    for k in 0..8 {
+        // Column centres (k + 1/2) / W and column edges k / W of phi.
+        for off in [0.5, 0.0] {
+            let phi = 2.0 * std::f64::consts::PI * ((k as f64 * 3.0 + off) / input_w as f64 - 0.5);
+            for ny in [0.0f64, 0.3, -0.7] {
+                let r = (1.0 - ny * ny).sqrt();
+                v.push([r * phi.sin(), ny, r * phi.cos()]);
+            }
+        }
+    }
+    v.extend(sh9::quadrature::fibonacci_sphere(300));
+    v
+}
+
+fn rows(img: &ImageView, l: &EnvLayout) -> Source {
+    let s = Source::from_image(img, l).unwrap();
+    assert_eq!(s.path(), "latlong rows");
+    s
+}
+
+#[test]
+fn rows_match_the_plain_sum_on_analytic_lighting() {
+    // A smooth positive field, a sharp one-sided lobe, and a signed field:
+    // the arcs must agree whatever the sign of L.
+    let l = layout(LayoutKind::LatLong, 64);
+    let (w, h) = (l.width(), l.height());
+    let mut data = vec![0.0f32; 3 * w * h];
+    for y in 0..h {
+        for x in 0..w {
+            let d = l.texel_direction(x, y).unwrap();
+            let v = [
+                1.0 + 0.5 * d[1] + 0.25 * d[0] * d[2],
+                (8.0 * (dot(d, [0.6, 0.64, 0.48]) - 1.0)).exp(),
+                d[0] - 0.3 * d[1] * d[1],
+            ];
+            for ch in 0..3 {
+                data[3 * (y * w + x) + ch] = v[ch] as f32;
+            }
+        }
+    }
+    let img = ImageView::new(w, h, &data).unwrap();
+    let normals = test_normals(w);
+    let (want, phi) = plain(&img, &l, &normals);
+    let got = rows(&img, &l).irradiance_at(&normals);
+    let err = worst(&got, &want, phi);
+    assert!(err < 1e-11, "worst error {err:e} of Phi");
+}
+
+#[test]
+fn rows_match_the_plain_sum_for_one_lit_texel_at_every_position_of_a_row() {
+    // One texel lit per case: the arc must include it exactly when
+    // n . l > 0, at the wrap-around column 0 / W-1 too.
+    let l = layout(LayoutKind::LatLong, 16);
+    let (w, h) = (l.width(), l.height());
+    let normals = test_normals(w);
+    for (x, y) in [(0, 3), (w - 1, 3), (w / 2, 0), (5, h - 1), (11, h / 2)] {
+        let mut data = vec![0.0f32; 3 * w * h];
+        data[3 * (y * w + x)..3 * (y * w + x) + 3].copy_from_slice(&[1.0, 2.0, 3.0]);
+        let img = ImageView::new(w, h, &data).unwrap();
+        let (want, phi) = plain(&img, &l, &normals);
+        let got = rows(&img, &l).irradiance_at(&normals);
+        let err = worst(&got, &want, phi);
+        assert!(err < 1e-11, "texel ({x}, {y}): worst error {err:e} of Phi");
+    }
+}
+
+#[test]
+fn rows_match_the_plain_sum_on_a_real_probe_for_every_output_layout() {
+    // Royal Esplanade reduced to 128x64; outputs in three layouts.
+    let (img, l) = sh9_testkit::probes::small(
+        "polyhaven/royal_esplanade_1k.hdr",
+        LayoutKind::LatLong,
+        8,
+    )
+    .expect("the shared probe royal_esplanade_1k.hdr");
+    let view = ImageView::new(img.width, img.height, &img.data).unwrap();
+    let src = rows(&view, &l);
+    let plain_src = Source::texels(&view, &l).unwrap();
+    for (kind, size) in [
+        (LayoutKind::LatLong, 16),
+        (LayoutKind::VCross, 6),
+        (LayoutKind::Angular, 12),
+    ] {
+        let out = layout(kind, size);
+        let (idx, normals) = sh9::reference::map_normals(&out);
+        let (want, phi) = plain(&view, &l, &normals);
+        let map = reference_map(&view, &l, &out).unwrap();
+        let got: Vec<[f64; 3]> = idx.iter().map(|&i| map[i]).collect();
+        assert_eq!(got, src.irradiance_at(&normals));
+        let err = worst(&got, &want, phi);
+        assert!(err < 1e-11, "{kind:?}: worst error {err:e} of Phi");
+        // Per normal, relative to E itself: every normal of this probe sees
+        // daylight (E >= 1e-3 Phi), so 1e-11 Phi is below 1e-8 of E.
+        for (g, p) in got.iter().zip(&want) {
+            for ch in 0..3 {
+                assert!(p[ch] > 1e-3 * phi[ch], "{kind:?}: a dark normal {p:?}");
+                assert!((g[ch] - p[ch]).abs() <= 1e-8 * p[ch], "{kind:?}: {g:?} vs {p:?}");
+            }
+        }
+        // The f32 texel kernel agrees within its own bound (4e-6 Phi).
+        let k = plain_src.irradiance_at(&normals);
+        let err = worst(&k, &want, phi);
+        assert!(err < 4e-6, "{kind:?}: texel kernel {err:e} of Phi");
+    }
+}
+
+#[test]
+fn rows_report_progress_for_every_normal_and_can_cancel() {
+    let l = layout(LayoutKind::LatLong, 512);
+    let data = vec![1.0f32; 3 * l.width() * l.height()];
+    let img = ImageView::new(l.width(), l.height(), &data).unwrap();
+    let src = rows(&img, &l);
+    let normals = sh9::quadrature::fibonacci_sphere(100);
+    let done = AtomicUsize::new(0);
+    let r = src.irradiance_at_with(&normals, &|k| {
+        done.fetch_add(k, Ordering::Relaxed);
+        true
+    });
+    assert!(r.is_ok());
+    assert_eq!(done.load(Ordering::Relaxed), 100);
+    // 512 rows in blocks of 2^15 / 1024 = 32: 16 blocks; stop after the first.
+    let calls = AtomicUsize::new(0);
+    let r = src.irradiance_at_with(&normals, &|_| {
+        calls.fetch_add(1, Ordering::Relaxed);
+        false
+    });
+    assert_eq!(r, Err(Cancelled));
+    assert_eq!(calls.load(Ordering::Relaxed), 1);
+}
+
+#[test]
+fn other_layouts_take_the_texel_path() {
+    for kind in [LayoutKind::VCross, LayoutKind::Angular, LayoutKind::Faces] {
+        let l = layout(kind, 8);
+        let data = vec![1.0f32; 3 * l.width() * l.height()];
+        let img = ImageView::new(l.width(), l.height(), &data).unwrap();
+        assert_eq!(Source::from_image(&img, &l).unwrap().path(), "texels");
+    }
+}
