@@ -61,7 +61,12 @@ fn worst(a: &[[f64; 3]], b: &[[f64; 3]], phi: [f64; 3]) -> f64 {
 /// Normals that probe the arc logic: the poles, the equator, directions at
 /// column centres and column edges of the input, and a Fibonacci set.
 fn test_normals(input_w: usize) -> Vec<[f64; 3]> {
-    let mut v = vec![[0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]];
+    let mut v = vec![
+        [0.0, 1.0, 0.0],
+        [0.0, -1.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 0.0, -1.0],
+    ];
     for k in 0..8 {
         // Column centres (k + 1/2) / W and column edges k / W of phi.
         for off in [0.5, 0.0] {
@@ -131,12 +136,9 @@ fn rows_match_the_plain_sum_for_one_lit_texel_at_every_position_of_a_row() {
 #[test]
 fn rows_match_the_plain_sum_on_a_real_probe_for_every_output_layout() {
     // Royal Esplanade reduced to 128x64; outputs in three layouts.
-    let (img, l) = sh9_testkit::probes::small(
-        "polyhaven/royal_esplanade_1k.hdr",
-        LayoutKind::LatLong,
-        8,
-    )
-    .expect("the shared probe royal_esplanade_1k.hdr");
+    let (img, l) =
+        sh9_testkit::probes::small("polyhaven/royal_esplanade_1k.hdr", LayoutKind::LatLong, 8)
+            .expect("the shared probe royal_esplanade_1k.hdr");
     let view = ImageView::new(img.width, img.height, &img.data).unwrap();
     let src = rows(&view, &l);
     let plain_src = Source::texels(&view, &l).unwrap();
@@ -158,7 +160,10 @@ fn rows_match_the_plain_sum_on_a_real_probe_for_every_output_layout() {
         for (g, p) in got.iter().zip(&want) {
             for ch in 0..3 {
                 assert!(p[ch] > 1e-3 * phi[ch], "{kind:?}: a dark normal {p:?}");
-                assert!((g[ch] - p[ch]).abs() <= 1e-8 * p[ch], "{kind:?}: {g:?} vs {p:?}");
+                assert!(
+                    (g[ch] - p[ch]).abs() <= 1e-8 * p[ch],
+                    "{kind:?}: {g:?} vs {p:?}"
+                );
             }
         }
         // The f32 texel kernel agrees within its own bound (4e-6 Phi).
@@ -200,4 +205,16 @@ fn other_layouts_take_the_texel_path() {
         let img = ImageView::new(l.width(), l.height(), &data).unwrap();
         assert_eq!(Source::from_image(&img, &l).unwrap().path(), "texels");
     }
+}
+
+#[test]
+fn cost_counts_rows_for_latlong_and_texels_otherwise() {
+    // Latlong 1024x512: 512 rows, ROW_STEP_PAIRS each; a 6x8^2 cross: 384
+    // texels (its 6 empty cells have no solid angle).
+    let cost = sh9::reference::cost_in_pairs;
+    assert_eq!(
+        cost(&layout(LayoutKind::LatLong, 512), 10),
+        10 * 512 * sh9::reference::ROW_STEP_PAIRS
+    );
+    assert_eq!(cost(&layout(LayoutKind::VCross, 8), 10), 10 * 384);
 }

@@ -118,7 +118,7 @@ pub fn compare(
     force: bool,
     bands: usize,
 ) -> Result<Comparison> {
-    irr::check_budget(&out, irr::input_texels(&input), force)?;
+    irr::check_budget(&out, &input.layout, force)?;
     let t0 = Instant::now();
     let high = match bands {
         3 => None,

@@ -1,7 +1,8 @@
 //! `sh9 irradiance`: an irradiance environment map, from the nine
 //! coefficients (RH2001 eq. 11-12, O(T)) or any number of bands
 //! (`sh9::sh::map`, also the radiance reconstruction), or by the brute-force hemispherical
-//! sum over every input texel (O(T S)), in any output layout. Also the parts
+//! sum over every input texel (O(T S); a latlong input row by row, O(T H)),
+//! in any output layout. Also the parts
 //! `sh9 compare` shares: output-layout sizing and limits, the brute-force
 //! run with its progress bar, Ctrl-C handling.
 
@@ -23,7 +24,7 @@ const EXAMPLES: &str = "Examples:
   sh9 irradiance sky.exr -o irr.png --quantity radiance
   # the sky as 9 bands (81 coefficients) reconstruct it, sum L_lm Y_lm:
   sh9 irradiance sky.exr -o sky9.exr --quantity reconstruction --bands 9
-  # the exact hemispherical sum, O(T S):
+  # the exact hemispherical sum (a latlong input: O(T H), others O(T S)):
   sh9 irradiance stpeters_cross.hdr -o exact.exr --method brute --size 32
   sh9 irradiance --faces px.hdr nx.hdr py.hdr ny.hdr pz.hdr nz.hdr \\
       -o irr.pfm --out-layout faces";
@@ -36,9 +37,10 @@ pub const MAX_SIZE: usize = 8192;
 /// Largest output map (texels) without `--force`: 2^25, e.g. latlong
 /// 8192x4096 (400 MB as f32 RGB).
 pub const MAX_TEXELS: usize = 1 << 25;
-/// Largest brute-force job (output texels x input texels) without `--force`:
-/// 2^36 = 6.9e10 pairs, on the order of 30 s on two cores
-/// (docs/irradiance.md, Benchmarks).
+/// Largest brute-force job without `--force`, in texel pairs of the direct
+/// kernel (`sh9::reference::cost_in_pairs`: output texels x input texels,
+/// or for a latlong input output texels x input rows x 256): 2^36 = 6.9e10,
+/// on the order of 30 s on two cores (BENCHMARKS.md, section 2).
 pub const BRUTE_BUDGET: u128 = 1 << 36;
 
 /// How the map is computed.
@@ -46,7 +48,8 @@ pub const BRUTE_BUDGET: u128 = 1 << 36;
 pub enum Method {
     /// From the nine coefficients: E(n) = n^T M n (RH2001 eq. 11-12), O(T).
     Sh,
-    /// The exact sum over every input texel of L max(n.l, 0) dOmega, O(T S).
+    /// The exact sum over every input texel of L max(n.l, 0) dOmega: O(T H)
+    /// for a latlong input (row by row), O(T S) for other layouts.
     Brute,
 }
 
@@ -79,8 +82,9 @@ pub struct Args {
     pub size: usize,
 
     /// sh: from the nine coefficients (fast); brute: the exact
-    /// hemispherical sum over every input texel (slow, O(T S); refused
-    /// beyond 2^36 texel pairs unless --force).
+    /// hemispherical sum over every input texel (O(T H) for a latlong
+    /// input, row by row; O(T S) texel by texel for other layouts; refused
+    /// beyond a cost of 2^36 texel pairs unless --force).
     #[arg(long, value_enum, default_value_t = Method::Sh)]
     pub method: Method,
 
@@ -191,12 +195,12 @@ pub fn output_layout(kind: LayoutKind, size: usize, force: bool) -> Result<EnvLa
 }
 
 /// Refuses brute-force jobs above [`BRUTE_BUDGET`] unless `force`.
-pub fn check_budget(out: &EnvLayout, input_texels: usize, force: bool) -> Result<()> {
-    let t = out.width() as u128 * out.height() as u128;
-    let pairs = t * input_texels as u128;
-    if pairs > BRUTE_BUDGET && !force {
+pub fn check_budget(out: &EnvLayout, input: &EnvLayout, force: bool) -> Result<()> {
+    let t = out.width() * out.height();
+    let cost = reference::cost_in_pairs(input, t);
+    if cost > BRUTE_BUDGET && !force {
         return Err(CliError::usage(format!(
-            "the exact sum would take {t} output x {input_texels} input texels = {pairs} pairs, above the limit of {BRUTE_BUDGET} (about half a minute on two cores); use a smaller --size or pass --force"
+            "the exact sum over {t} output texels would cost {cost} texel pairs, above the limit of {BRUTE_BUDGET} (about half a minute on two cores); use a smaller --size or pass --force"
         )));
     }
     Ok(())
@@ -319,7 +323,7 @@ pub fn run(args: Args) -> Result<()> {
         }
         Method::Brute => {
             let scale = args.quantity.scale().expect("checked by check_brute");
-            check_budget(&out, input_texels(&input), args.force)?;
+            check_budget(&out, &input.layout, args.force)?;
             let b = brute_force(&input, &out, show_progress(args.progress))?;
             b.values
                 .iter()

@@ -121,6 +121,30 @@ impl Source {
     }
 }
 
+/// Texel pairs one (normal, row) step of the latlong path costs, as
+/// measured: 30-100 ns per step against 0.4 ns per texel pair of the `f32`
+/// kernel (benchmarks/brute.sh, BENCHMARKS.md), rounded up to a power of two.
+pub const ROW_STEP_PAIRS: u128 = 256;
+
+/// The cost of the brute-force sum of an input in `layout` at `normals`
+/// normals, in texel pairs of the direct kernel: `normals x H x`
+/// [`ROW_STEP_PAIRS`] for a latlong input (the path [`Source::from_image`]
+/// takes), `normals x S` otherwise (S: texels with a solid angle). For
+/// limits on a job's size.
+pub fn cost_in_pairs(layout: &EnvLayout, normals: usize) -> u128 {
+    let per_normal = match layout {
+        EnvLayout::LatLong(l) => l.height() as u128 * ROW_STEP_PAIRS,
+        _ => {
+            let mut s = 0u128;
+            for y in 0..layout.height() {
+                layout.for_each_in_row(y, &mut |_, _, _| s += 1);
+            }
+            s
+        }
+    };
+    normals as u128 * per_normal
+}
+
 /// Brute-force irradiance of the map `img` (laid out as `layout`) at each
 /// unit normal, in the frame of the layout (sh9's canonical frame).
 ///
