@@ -23,7 +23,6 @@ root after scripts/setup.d/20-python.sh:
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import statistics
 import subprocess
@@ -37,6 +36,7 @@ from typing import Callable, List
 import numpy as np
 
 import sh9
+from numpy_ref import numpy_basis
 
 REPO = Path(__file__).resolve().parents[2]
 PROBES = (REPO / ".." / "shared" / "probes").resolve()
@@ -51,32 +51,6 @@ def median_s(f: Callable[[], object], repeats: int) -> float:
         f()
         times.append(time.perf_counter() - t)
     return statistics.median(times)
-
-
-def numpy_basis(h: int, dtype: type) -> np.ndarray:
-    """(2h*h, 9): Y_lm at texel centres times the exact texel solid angle,
-    sh9's order and constants (RH2001 eq. 3), latlong texel directions in the
-    probe frame (top row +y, centre column +z, right of it +x)."""
-    w = 2 * h
-    theta0 = math.pi * np.arange(h) / h
-    theta1 = math.pi * (np.arange(h) + 1) / h
-    dphi = 2 * math.pi / w
-    domega = dphi * (np.cos(theta0) - np.cos(theta1))  # exact per row
-    theta = 0.5 * (theta0 + theta1)
-    phi = 2 * math.pi * (np.arange(w) + 0.5) / w - math.pi
-    t, p = np.meshgrid(theta, phi, indexing="ij")
-    x, y, z = np.sin(t) * np.sin(p), np.cos(t), np.sin(t) * np.cos(p)
-    k00 = 0.5 / math.sqrt(math.pi)
-    k1 = math.sqrt(3 / (4 * math.pi))
-    k2m = math.sqrt(15 / (4 * math.pi))
-    k20 = math.sqrt(5 / (16 * math.pi))
-    k22 = math.sqrt(15 / (16 * math.pi))
-    y9 = np.stack(
-        [np.full_like(x, k00), k1 * y, k1 * z, k1 * x, k2m * x * y, k2m * y * z,
-         k20 * (3 * z * z - 1), k2m * x * z, k22 * (x * x - y * y)],
-        axis=-1,
-    )
-    return (y9 * domega[:, None, None]).reshape(-1, 9).astype(dtype)
 
 
 def interleaved(runs: dict, repeats: int) -> dict:

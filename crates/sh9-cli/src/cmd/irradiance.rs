@@ -250,15 +250,6 @@ pub fn brute_force(input: &EnvInput, out: &EnvLayout, show: bool) -> Result<Brut
     }
 }
 
-/// Input texels with a non-zero solid angle (S).
-pub fn input_texels(input: &EnvInput) -> usize {
-    let mut n = 0;
-    for y in 0..input.layout.height() {
-        input.layout.for_each_in_row(y, &mut |_, _, _| n += 1);
-    }
-    n
-}
-
 /// Whether a progress bar goes to stderr.
 pub fn show_progress(asked: bool) -> bool {
     asked || std::io::IsTerminal::is_terminal(&std::io::stderr())

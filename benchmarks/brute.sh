@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Issue 12 item 4: the brute-force irradiance map (the exact sum over every
+# input texel) against numpy float32 BLAS on the same input and output
+# sizes: 64x32 and 128x64 latlong outputs from 1024x512 and 2048x1024
+# latlong inputs. Goal: sh9 at least 10x faster. sh9 is timed as a whole
+# process (decode, setup, sum, write); numpy as its sum alone, in-process,
+# with OpenBLAS on its default threads and on one thread (the better median
+# is the baseline). numpy sums a few evenly spaced output rows and its time
+# is scaled to the whole map (its cost is linear in the normals); one full
+# 64x32 run checks that scaling. Also sh9's texel-by-texel path (a cross).
+# Usage: bash benchmarks/brute.sh   (RUNS=N; needs .venv with numpy; prints Markdown)
+source "$(dirname "$0")/common.sh"
+RUNS="${RUNS:-5}"
+PY="${PYTHON:-$ROOT/.venv/bin/python}"
+NP="$ROOT/benchmarks/python/brute_numpy.py"
+build_release
+SRC="$SHARED/probes/polyhaven/royal_esplanade_1k.hdr"
+"$SH9" bench --files "$SRC" --resample "$WORK/in1k.pfm" --size 1024x512 >&2
+"$SH9" bench --files "$SRC" --resample "$WORK/in2k.pfm" --size 2048x1024 >&2
+"$SH9" bench --files "$SHARED/probes/cross/grace_cross.hdr" --resample "$WORK/cross.pfm" --size 768x1024 >&2
+# case label, input, output height, numpy rows summed
+CASES=("a in1k 32 4" "b in1k 64 4" "c in2k 32 2" "d in2k 64 2")
+# numpy LABEL ARGS...: appends numpy's (scaled) seconds to $WORK/LABEL.t
+numpy_run() {
+    local label="$1"; shift
+    "$PY" "$NP" "$@" > "$WORK/np.json"
+    "$PY" -c "import json; print(json.load(open('$WORK/np.json'))['seconds'][0])" >> "$WORK/$label.t"
+}
+BEFORE=$(load_avg)
+for _ in $(seq "$RUNS"); do
+    for c in "${CASES[@]}"; do
+        set -- $c
+        time_cmd "sh9_$1" "$SH9" irradiance "$WORK/$2.pfm" --method brute --size "$3" -o "$WORK/$1.pfm"
+        numpy_run "np_$1" "$WORK/$2.pfm" "$3" --rows "$4"
+        OPENBLAS_NUM_THREADS=1 numpy_run "np1_$1" "$WORK/$2.pfm" "$3" --rows "$4"
+    done
+    time_cmd sh9_cross "$SH9" irradiance "$WORK/cross.pfm" --method brute --size 32 -o "$WORK/x.pfm"
+done
+# Agreement with sh9's map, and numpy's full 64x32 run against its scaled time.
+for c in "${CASES[@]}"; do
+    set -- $c
+    "$PY" "$NP" "$WORK/$2.pfm" "$3" --rows "$4" --check "$WORK/$1.pfm" > "$WORK/check_$1.json"
+done
+OPENBLAS_NUM_THREADS=1 "$PY" "$NP" "$WORK/in1k.pfm" 32 > "$WORK/full.json"
+AFTER=$(load_avg)
+# best LABEL: the numpy setting (default threads or one) with the lower median.
+best() {
+    local a b
+    a=($(stats "np_$1")); b=($(stats "np1_$1"))
+    if awk -v x="${a[1]}" -v y="${b[1]}" 'BEGIN {exit !(x <= y)}'; then echo "np_$1"; else echo "np1_$1"; fi
+}
+field() { "$PY" -c "import json; print('%.2g' % json.load(open('$1'))['$2'])"; }
+row() {
+    local l="$1" what="$2" b; b=$(best "$l")
+    echo "| $what | $(stats "sh9_$l") | $(stats "np_$l") | $(stats "np1_$l") | $(ratio "$b" "sh9_$l") | $(field "$WORK/check_$l.json" max_diff_over_max_e) |"
+}
+FULL=$("$PY" -c "import json; print('%.1f' % (1000 * json.load(open('$WORK/full.json'))['seconds'][0]))")
+cat <<MD
+### Brute force against numpy (issue 12 item 4)
+
+\`bash benchmarks/brute.sh\` (RUNS=$RUNS interleaved runs; $(machine); load
+average $BEFORE before, $AFTER after; numpy $("$PY" -c 'import numpy; print(numpy.__version__)'), OpenBLAS).
+Input: \`royal_esplanade_1k.hdr\` as 1024x512 and box-resampled to 2048x1024 (PFM,
+the same file for both). sh9: \`sh9 irradiance IN.pfm --method brute --size H -o OUT.pfm\`,
+the whole process (a latlong input is summed row by row, \`sh9::reference::arcs\`).
+numpy: \`benchmarks/python/brute_numpy.py\`, the sum alone (float32 BLAS, chunks of
+1024 texels: \`max(N @ W.T, 0) @ L\`), timed on a few evenly spaced output rows
+and scaled to the whole map; its full 64x32 run from 1024x512 took $FULL ms
+(one BLAS thread), against the scaled $(stats np1_a) ms (min, median).
+Times in ms, min and median; ratio = numpy (the better thread setting) / sh9,
+median (min); agreement = max |E_numpy - E_sh9| / max E on the rows numpy summed.
+
+| output from input | sh9 | numpy, default threads | numpy, 1 thread | numpy / sh9 | agreement |
+|---|---|---|---|---|---|
+$(row a "64x32 from 1024x512")
+$(row b "128x64 from 1024x512")
+$(row c "64x32 from 2048x1024")
+$(row d "128x64 from 2048x1024")
+
+The texel-by-texel path (every layout but latlong), for comparison:
+\`sh9 irradiance cross.pfm --method brute --size 32\` on \`grace_cross.hdr\`
+resampled to 768x1024 (6 x 256^2 texels) to 64x32: $(stats sh9_cross) ms (min, median).
+MD
