@@ -5,7 +5,7 @@
 # latlong inputs. Goal: sh9 at least 10x faster. sh9 is timed as a whole
 # process (decode, setup, sum, write); numpy as its sum alone, in-process,
 # with OpenBLAS on its default threads and on one thread (the better median
-# is the baseline). numpy sums a few evenly spaced output rows and its time
+# is the baseline). numpy sums half or a quarter of the output rows and its time
 # is scaled to the whole map (its cost is linear in the normals); one full
 # 64x32 run checks that scaling. Also sh9's texel-by-texel path (a cross).
 # Usage: bash benchmarks/brute.sh   (RUNS=N; needs .venv with numpy; prints Markdown)
@@ -19,7 +19,7 @@ SRC="$SHARED/probes/polyhaven/royal_esplanade_1k.hdr"
 "$SH9" bench --files "$SRC" --resample "$WORK/in2k.pfm" --size 2048x1024 >&2
 "$SH9" bench --files "$SHARED/probes/cross/grace_cross.hdr" --resample "$WORK/cross.pfm" --size 768x1024 >&2
 # case label, input, output height, numpy rows summed
-CASES=("a in1k 32 4" "b in1k 64 4" "c in2k 32 2" "d in2k 64 2")
+CASES=("a in1k 32 16" "b in1k 64 32" "c in2k 32 8" "d in2k 64 16")
 # numpy LABEL ARGS...: appends numpy's (scaled) seconds to $WORK/LABEL.t
 numpy_run() {
     local label="$1"; shift
@@ -31,16 +31,13 @@ for _ in $(seq "$RUNS"); do
     for c in "${CASES[@]}"; do
         set -- $c
         time_cmd "sh9_$1" "$SH9" irradiance "$WORK/$2.pfm" --method brute --size "$3" -o "$WORK/$1.pfm"
-        numpy_run "np_$1" "$WORK/$2.pfm" "$3" --rows "$4"
+        numpy_run "np_$1" "$WORK/$2.pfm" "$3" --rows "$4" --check "$WORK/$1.pfm"
+        cp "$WORK/np.json" "$WORK/check_$1.json"
         OPENBLAS_NUM_THREADS=1 numpy_run "np1_$1" "$WORK/$2.pfm" "$3" --rows "$4"
     done
     time_cmd sh9_cross "$SH9" irradiance "$WORK/cross.pfm" --method brute --size 32 -o "$WORK/x.pfm"
 done
-# Agreement with sh9's map, and numpy's full 64x32 run against its scaled time.
-for c in "${CASES[@]}"; do
-    set -- $c
-    "$PY" "$NP" "$WORK/$2.pfm" "$3" --rows "$4" --check "$WORK/$1.pfm" > "$WORK/check_$1.json"
-done
+# numpy's full 64x32 run against its scaled time.
 OPENBLAS_NUM_THREADS=1 "$PY" "$NP" "$WORK/in1k.pfm" 32 > "$WORK/full.json"
 AFTER=$(load_avg)
 # best LABEL: the numpy setting (default threads or one) with the lower median.
@@ -64,8 +61,8 @@ Input: \`royal_esplanade_1k.hdr\` as 1024x512 and box-resampled to 2048x1024 (PF
 the same file for both). sh9: \`sh9 irradiance IN.pfm --method brute --size H -o OUT.pfm\`,
 the whole process (a latlong input is summed row by row, \`sh9::reference::arcs\`).
 numpy: \`benchmarks/python/brute_numpy.py\`, the sum alone (float32 BLAS, chunks of
-1024 texels: \`max(N @ W.T, 0) @ L\`), timed on a few evenly spaced output rows
-and scaled to the whole map; its full 64x32 run from 1024x512 took $FULL ms
+1024 texels: \`max(N @ W.T, 0) @ L\`), timed on half (1024x512 input) or a quarter (2048x1024) of the output rows,
+evenly spaced, and scaled to the whole map; its full 64x32 run from 1024x512 took $FULL ms
 (one BLAS thread), against the scaled $(stats np1_a) ms (min, median).
 Times in ms, min and median; ratio = numpy (the better thread setting) / sh9,
 median (min); agreement = max |E_numpy - E_sh9| / max E on the rows numpy summed.

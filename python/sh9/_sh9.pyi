@@ -219,17 +219,21 @@ def irradiance_map(coeffs: _Array, layout: str, size: int, frame: str = "probe",
 def reference_irradiance(image: _Array, layout: Optional[str], normals: _Array, frame: str = "probe", sanitize: bool = False) -> _F64:
     """Irradiance by brute force: for each normal n, the sum over every texel t
     of the map of ``L(t) max(n . l_t, 0) dOmega_t`` (texel-centre direction
-    ``l_t``, exact texel solid angle), ``sh9::reference``. Cost O(T S) for T
-    normals and S texels (about 0.5 ns per pair and core): the ground truth
-    that ``irradiance(project(image), normals)`` approximates.
+    ``l_t``, exact texel solid angle), ``sh9::reference``: the ground truth
+    that ``irradiance(project(image), normals)`` approximates. A latlong map
+    is summed row by row, O(T H) for T normals and H rows (each row's part
+    is three prefix-sum differences over one arc of columns, in float64:
+    rounding below about 1e-11 of ``sum |L| dOmega``); other layouts texel by
+    texel, O(T S) for S texels (about 0.5 ns per pair and core).
 
     ``image``: ``(H, W, 3)`` linear RGB (as for ``project``: float32 read in
     place, float64/float16 converted; NaN/Inf refused unless
     ``sanitize=True``). ``layout``: a layout name or ``None`` to detect it.
     ``normals``: ``(..., 3)``, normalised first, in ``frame`` (``"probe"``
     default, or ``"threejs"``). Returns float64 ``(..., 3)`` irradiance E
-    (radiance unit x sr). Sums are formed in float32 per block and float64
-    across blocks (relative rounding below about 4e-6 of ``sum L dOmega``).
+    (radiance unit x sr). On the texel-by-texel path sums are formed in
+    float32 per block and float64 across blocks (relative rounding below
+    about 4e-6 of ``sum L dOmega``).
     The GIL is released; Ctrl-C stops it (``KeyboardInterrupt``).
     """
     ...
