@@ -13,7 +13,7 @@
 //! layout never writes the other three quarters.
 
 use super::disc_rim::RimDirs;
-use super::disc_tables::{fill_rows, Cell, Centres, EdgeTable, Octant, Place};
+use super::disc_tables::{fill_rows, Cell, Centres, Octant, Place};
 use super::radial::{Kernel, RadialMap};
 
 /// Per-texel tables of a disc layout: exact solid angles and the direction
@@ -41,7 +41,7 @@ pub(crate) struct DiscTables {
 impl DiscTables {
     pub fn new(n: usize, map: RadialMap) -> Self {
         let k = Kernel::new(map);
-        let octant = Octant::new(n, &EdgeTable::new(n, &k));
+        let octant = Octant::new(n, &k);
         let centres = Centres::new(n, &k);
         let rim = RimDirs::new(n, &k);
         let (m, h) = (n.div_ceil(2), n / 2);
@@ -193,7 +193,7 @@ mod tests {
             for n in [1, 2, 3, 4, 5, 16, 17, 36, 37] {
                 let t = DiscTables::new(n, map);
                 let k = Kernel::new(map);
-                let octant = Octant::new(n, &EdgeTable::new(n, &k));
+                let octant = Octant::new(n, &k);
                 let (centres, rim) = (Centres::new(n, &k), RimDirs::new(n, &k));
                 for j in 0..n {
                     let mut seen = Vec::new();

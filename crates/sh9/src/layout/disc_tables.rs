@@ -40,7 +40,16 @@
 //! 1/64 piece and below 1e-22 on a texel edge of a 1000 x 1000 probe, far
 //! under the 1e-6 per texel the layout promises (`tests/disc_tables.rs`
 //! checks every texel against the previous 4-node table).
+//!
+//! ## Inside texels
+//! Where its proven bound allows (n >= 150 or so: the bound over all `n^2`
+//! texels under 1e-11 sr), the texels the rim does not cut take the
+//! corrected midpoint rule of [`super::disc_cells`] instead (two power
+//! series per texel; the mirror ball's are `16 / n^2` exactly), and only the
+//! texels the rim cuts keep the edge integrals, computed one by one
+//! ([`edge_integral`], the same bits as the table).
 
+use super::disc_cells::CellRule;
 use super::disc_rim::rim_arc;
 use super::radial::Kernel;
 #[cfg(test)]
@@ -187,19 +196,46 @@ impl EdgeTable {
 
     /// Green's-theorem solid angle of a texel (rim arc included).
     fn omega(&self, cell: Cell, place: Place) -> f64 {
-        let Cell { xa, ya } = cell;
-        let (xb, yb) = (xa + 2, ya + 2);
-        let edges = xb as f64 * self.get(xb, ya) - xa as f64 * self.get(xa, ya)
-            + yb as f64 * self.get(yb, xa)
-            - ya as f64 * self.get(ya, xa);
-        let mut om = edges / self.n as f64;
-        if place == Place::Rim {
-            let s = |a: i64| a as f64 / self.n as f64;
-            // G(1) = 2 for both maps (module notes).
-            om += 2.0 * rim_arc(s(xa), s(xb), s(ya), s(yb));
-        }
-        om.max(0.0)
+        green_omega(self.n, cell, place, |line, start| self.get(line, start))
     }
+}
+
+/// Green's-theorem solid angle of a texel (rim arc included), with `edge(line,
+/// start)` the integral of `h` along the line `|c| = line / n` over
+/// `[start, start + 2] / n`.
+fn green_omega(n: usize, cell: Cell, place: Place, edge: impl Fn(i64, i64) -> f64) -> f64 {
+    let Cell { xa, ya } = cell;
+    let (xb, yb) = (xa + 2, ya + 2);
+    let edges = xb as f64 * edge(xb, ya) - xa as f64 * edge(xa, ya) + yb as f64 * edge(yb, xa)
+        - ya as f64 * edge(ya, xa);
+    let mut om = edges / n as f64;
+    if place == Place::Rim {
+        let s = |a: i64| a as f64 / n as f64;
+        // G(1) = 2 for both maps (module notes).
+        om += 2.0 * rim_arc(s(xa), s(xb), s(ya), s(yb));
+    }
+    om.max(0.0)
+}
+
+/// One entry of [`EdgeTable`] computed alone, in the same arithmetic (the
+/// same bits: [`Kernel::h`] is [`Kernel::h_many`] lane by lane), for the
+/// few texels the rim cuts when the inside ones take [`CellRule`].
+fn edge_integral(n: usize, k: &Kernel, (x, w): (&[f64], &[f64]), line: i64, start: i64) -> f64 {
+    let kk = line.abs();
+    if kk >= n as i64 {
+        return 0.0;
+    }
+    let m = if start >= -1 { start } else { -start - 2 };
+    let nf = n as f64;
+    let c = kk as f64 / nf;
+    let c2 = c * c;
+    let half = (((n as i64 - kk) * (n as i64 + kk)) as f64).sqrt() / nf;
+    let lo = (m as f64 / nf).max(-half);
+    let hi = ((m + 2) as f64 / nf).min(half);
+    if hi <= lo {
+        return 0.0;
+    }
+    gauss_pieces(lo, hi, x, w, |t| k.h(c2 + t * t))
 }
 
 /// The pieces of `[lo, hi]` (at most `1 / PIECES_PER_UNIT` long) and their length.
@@ -209,8 +245,7 @@ fn split(lo: f64, hi: f64) -> (usize, f64) {
 }
 
 /// Gauss-Legendre on `[lo, hi]` split as [`EdgeTable`] splits an edge, the
-/// same arithmetic with any rule (for the tests of the rule).
-#[cfg(test)]
+/// same arithmetic with any rule (for [`edge_integral`] and the tests).
 fn gauss_pieces(lo: f64, hi: f64, x: &[f64], w: &[f64], f: impl Fn(f64) -> f64) -> f64 {
     let (pieces, step) = split(lo, hi);
     let mut total = 0.0;
@@ -252,7 +287,18 @@ pub(super) struct Octant {
 }
 
 impl Octant {
-    pub fn new(n: usize, edges: &EdgeTable) -> Self {
+    /// The octant of an `n x n` map of `k`: inside texels by [`CellRule`]
+    /// where its bound allows, else (and for the texels the rim cuts) by
+    /// the edge integrals.
+    pub fn new(n: usize, k: &Kernel) -> Self {
+        match CellRule::new(n, k) {
+            Some(rule) => Self::by_rule(n, k, &rule),
+            None => Self::by_edges(n, &EdgeTable::new(n, k)),
+        }
+    }
+
+    /// Every texel by the shared edge table.
+    pub fn by_edges(n: usize, edges: &EdgeTable) -> Self {
         let m = n.div_ceil(2);
         let odd = (n % 2) as i64;
         let mut omega = vec![0.0; m * m];
@@ -265,6 +311,43 @@ impl Octant {
                 let place = cell.place(n);
                 if place != Place::Outside {
                     *out = edges.omega(cell, place);
+                }
+            }
+        });
+        Self { m, omega }
+    }
+
+    /// Inside texels by `rule` (their centres' `u` and `X^2 Y^2`, a row at
+    /// a time), rim texels by their own edge integrals.
+    fn by_rule(n: usize, k: &Kernel, rule: &CellRule) -> Self {
+        let m = n.div_ceil(2);
+        let odd = (n % 2) as i64;
+        let nf = n as f64;
+        let (x, w) = gauss_legendre(EDGE_NODES);
+        let mut omega = vec![0.0; m * m];
+        fill_rows(&mut omega, m, |ix, row| {
+            let cell = |iy: usize| Cell {
+                xa: 2 * ix as i64 - odd,
+                ya: 2 * iy as i64 - odd,
+            };
+            // Inside texels are a prefix of the row (0 <= Y <= X).
+            let inside = (0..=ix)
+                .take_while(|&iy| cell(iy).place(n) == Place::Inside)
+                .count();
+            let cx = (cell(0).xa + 1) as f64 / nf;
+            let (mut u, mut xy2) = (Vec::with_capacity(inside), Vec::with_capacity(inside));
+            for iy in 0..inside {
+                let cy = (cell(iy).ya + 1) as f64 / nf;
+                u.push(cx * cx + cy * cy);
+                xy2.push(cx * cx * cy * cy);
+            }
+            rule.omega_many(&u, &xy2, &mut row[..inside]);
+            for (iy, out) in row.iter_mut().enumerate().take(ix + 1).skip(inside) {
+                let c = cell(iy);
+                let place = c.place(n);
+                if place != Place::Outside {
+                    let edge = |line, start| edge_integral(n, k, (&x, &w), line, start);
+                    *out = green_omega(n, c, place, edge);
                 }
             }
         });
@@ -387,6 +470,59 @@ mod tests {
         let e1 = (gauss_pieces(lo, hi, &x1, &w1, f) - precise).abs();
         assert!(e3 < 2e-16 + 1e-17, "3 nodes {e3}");
         assert!(e1 > 1e-9, "1 node {e1}");
+    }
+
+    /// The corrected midpoint rule for the inside texels against the edge
+    /// integrals (each within 1e-22 sr of the exact value,
+    /// `quadrature_error_bound`), texel by texel: within the rule's own
+    /// bound (`disc_cells::bound`) plus the rounding of either side; the
+    /// rim texels, computed by the
+    /// same edge integrals one at a time, bit for bit. Even and odd sides
+    /// just above the smallest the rule takes.
+    #[test]
+    fn inside_texels_by_the_rule_match_the_edge_integrals() {
+        let k = Kernel::new(RadialMap::Angular);
+        let b = k.g_series().expect("angular series");
+        for n in [255, 256] {
+            let rule = CellRule::new(n, &k).expect("the rule holds at this size");
+            let fast = Octant::by_rule(n, &k, &rule);
+            let table = EdgeTable::new(n, &k);
+            let exact = Octant::by_edges(n, &table);
+            let bnd = crate::layout::disc_cells::bound(&b, 1.0 / n as f64);
+            let odd = (n % 2) as i64;
+            let (mut sum_fast, mut sum_exact) = (0.0, 0.0);
+            for ix in 0..fast.m {
+                for iy in 0..=ix {
+                    let cell = Cell {
+                        xa: 2 * ix as i64 - odd,
+                        ya: 2 * iy as i64 - odd,
+                    };
+                    let (f, e) = (fast.get(cell), exact.get(cell));
+                    // Rounding: the Green sum cancels four terms up to
+                    // ~n times the texel; each side rounds by a few eps of
+                    // what it adds up.
+                    let Cell { xa, ya } = cell;
+                    let terms = [(xa + 2, ya), (xa, ya), (ya + 2, xa), (ya, xa)]
+                        .iter()
+                        .map(|&(l, st)| (l as f64 * table.get(l, st)).abs())
+                        .sum::<f64>()
+                        / n as f64;
+                    let eps = f64::EPSILON;
+                    match cell.place(n) {
+                        Place::Inside => assert!(
+                            (f - e).abs() <= bnd + 8.0 * eps * (terms + f),
+                            "n {n} ({ix}, {iy}): {f} vs {e}, bound {bnd}"
+                        ),
+                        _ => assert_eq!(f.to_bits(), e.to_bits(), "n {n} ({ix}, {iy})"),
+                    }
+                    sum_fast += f;
+                    sum_exact += e;
+                }
+            }
+            // An octant's sum (each texel once): the rule's total error is
+            // under SUM_BOUND by construction.
+            assert!((sum_fast - sum_exact).abs() < 1e-11, "n {n}");
+        }
     }
 
     #[test]

@@ -8,6 +8,7 @@
 
 mod cube;
 mod disc;
+mod disc_cells;
 mod disc_rim;
 mod disc_rows;
 mod disc_tables;

@@ -104,8 +104,18 @@ impl Kernel {
         }
     }
 
-    /// `h(u) = G(r) / r^2` at `u = r^2 <= 1` (the tables use [`Kernel::h_many`]).
-    #[cfg(test)]
+    /// The power series of the density `g` in `u = r^2` (`g = pi sin(pi
+    /// r) / r`, [`TERMS`] terms: the module notes bound the rest), `None`
+    /// for a constant density (the mirror ball's `g = 4`).
+    pub fn g_series(&self) -> Option<[f64; TERMS]> {
+        match self.map {
+            RadialMap::Angular => Some(self.sinc.map(|c| PI * c)),
+            RadialMap::MirrorBall => None,
+        }
+    }
+
+    /// `h(u) = G(r) / r^2` at `u = r^2 <= 1` (the tables use [`Kernel::h_many`]
+    /// on whole lines; the rim's few edges use this).
     pub fn h(&self, u: f64) -> f64 {
         match self.map {
             RadialMap::Angular => horner(&self.h, u),
