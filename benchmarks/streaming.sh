@@ -1,26 +1,45 @@
 #!/usr/bin/env bash
-# Issue 12 item 3: `sh9 coeffs` on a 16384x8192 Radiance map streams the
-# rows into the projection. Goal: peak memory under 256 MB and at most 1.3x
-# the time of decoding the file alone (the same streaming decode with the
-# rows dropped). Also a 6144x8192 vertical cross.
-# Usage: bash benchmarks/streaming.sh   (needs ~2 GB of memory and ~1 GB
-# of temporary disk to make the inputs; RUNS=N; prints Markdown)
-source "$(dirname "$0")/common.sh"
+# Issue 12 item 3: `sh9 coeffs` on 16384x8192 maps streams the rows into the
+# projection (Radiance HDR and PFM 64 rows at a time, scanline OpenEXR a
+# chunk at a time, six faces a face at a time). Goals: peak memory under
+# 256 MB and at most 1.3x the time of decoding the file alone (the same
+# streaming decode with the rows dropped). Also a 6144x8192 vertical cross
+# and a folder of six 2048x2048 faces.
+# Usage: bash benchmarks/streaming.sh   (needs ~2 GB of memory and ~3 GB of
+# temporary disk for the inputs; RUNS=N, default 3; prints Markdown)
 RUNS="${RUNS:-3}"
+source "$(dirname "$0")/common.sh"
 build_release
-BIG="$WORK/latlong_16384x8192.hdr"
+LL="$SHARED/probes/latlong/stpeters_latlong_1500x750.hdr"
+HDR="$WORK/latlong_16384x8192.hdr"
+PFM="$WORK/latlong_16384x8192.pfm"
+EXR="$WORK/latlong_16384x8192.exr"
 CROSS="$WORK/vcross_6144x8192.hdr"
-"$SH9" bench --files "$SHARED/probes/latlong/stpeters_latlong_1500x750.hdr" \
-    --resample "$BIG" --size 16384x8192
+FACES="$WORK/faces_2048"
+for out in "$HDR" "$PFM" "$EXR"; do
+    "$SH9" bench --files "$LL" --resample "$out" --size 16384x8192
+done
 "$SH9" bench --files "$SHARED/probes/cross/grace_cross.hdr" \
     --resample "$CROSS" --size 6144x8192
+mkdir -p "$FACES"
+for f in px nx py ny pz nz; do
+    "$SH9" bench --files "$SHARED/probes/cube/pisa/$f.hdr" \
+        --resample "$FACES/$f.hdr" --size 2048x2048
+done
 BEFORE=$(load_avg)
 rss() { /usr/bin/time -f '%M' "$SH9" coeffs "$1" 2>&1 >/dev/null | tail -1; }
-RSS_BIG=$(rss "$BIG")
-RSS_CROSS=$(rss "$CROSS")
-TABLE=$("$SH9" bench --stream --repeats "$RUNS" --files "$BIG" "$CROSS")
+mb() { du -m "$1" | cut -f1; }
+ROWS=""
+for f in "$HDR" "$PFM" "$EXR" "$CROSS" "$FACES"; do
+    ROWS="$ROWS| \`$(basename "$f")\` | $(mb "$f") | $(( $(rss "$f") / 1024 )) |
+"
+done
+TABLE=$("$SH9" bench --stream --repeats "$RUNS" --files "$HDR" "$PFM" "$EXR" "$CROSS" "$FACES" \
+    | sed "s|$WORK/||")
 for _ in $(seq "$RUNS"); do
-    time_cmd coeffs_big "$SH9" coeffs "$BIG"
+    time_cmd coeffs_hdr "$SH9" coeffs "$HDR"
+    time_cmd coeffs_pfm "$SH9" coeffs "$PFM"
+    time_cmd coeffs_exr "$SH9" coeffs "$EXR"
 done
 AFTER=$(load_avg)
 cat <<MD
@@ -28,15 +47,25 @@ cat <<MD
 
 \`bash benchmarks/streaming.sh\` ($(machine); load average $BEFORE before,
 $AFTER after). Inputs: \`stpeters_latlong_1500x750.hdr\` box-resampled to
-16384x8192 ($(du -m "$BIG" | cut -f1) MB RLE file, 1.5 GiB as f32) and
-\`grace_cross.hdr\` to 6144x8192. Peak memory of the whole \`sh9 coeffs FILE\`
-process (\`/usr/bin/time -f %M\`): **$((RSS_BIG / 1024)) MB** for the 16k latlong,
-**$((RSS_CROSS / 1024)) MB** for the cross (goal: under 256 MB). \`sh9 coeffs\` on the 16k
-map end to end: $(stats coeffs_big) ms (min, median of $RUNS).
+16384x8192 and written as Radiance (RLE), PFM and OpenEXR (sh9's writer:
+float, ZIP, 16-scanline chunks), 1.5 GiB each as f32; \`grace_cross.hdr\` to
+a 6144x8192 cross; the six \`cube/pisa\` faces to 2048x2048 each. Peak
+memory of the whole \`sh9 coeffs FILE\` process (\`/usr/bin/time -f %M\`;
+goal: under 256 MB):
 
-Medians of $RUNS runs of the streaming load from the file (\`sh9 bench --stream\`),
-decode alone (rows dropped) vs decode + the streamed projection (goal:
-ratio at most 1.3):
+| input | file MB | peak MB |
+|---|---|---|
+$ROWS
+\`sh9 coeffs\` end to end, min and median of $RUNS runs (ms): Radiance
+$(stats coeffs_hdr), PFM $(stats coeffs_pfm), OpenEXR $(stats coeffs_exr).
+
+Medians of $RUNS runs inside one process (\`sh9 bench --stream\`): a plain
+read of the file (\`std::fs::read\`), the streaming load with the rows
+dropped (decode alone, with the pixel policy), the streamed projection
+alone (a 64-row block fed at every row, no decode), and decode + project
+(what \`sh9 coeffs\` runs: decoding on one thread, projecting on the
+others). Goal: ratio at most 1.3. The last column is the bound the two
+threads reach on an idle machine when neither waits for the other:
 
 $TABLE
 MD

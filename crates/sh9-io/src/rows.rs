@@ -122,7 +122,8 @@ impl RowSource for FaceRows {
     fn next_rows(&mut self, max_rows: usize, out: &mut Vec<f32>) -> Result<Option<usize>, IoError> {
         let f = self.size;
         if self.at == f {
-            self.face.clear();
+            // Free the face handed out before decoding the next one.
+            self.face = Vec::new();
             match self.faces.next_face()? {
                 Some(face) => self.face = face.data,
                 None => return Ok(None),

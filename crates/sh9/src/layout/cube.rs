@@ -36,6 +36,7 @@
 //! AMD CubeMapGen's texel solid angle). Summed over a face it gives 4 pi / 6.
 
 use super::{normalize, Layout, LayoutKind, PixelPos};
+use std::sync::Arc;
 
 /// One face of a cube map, named by the axis its centre looks along (the
 /// table above gives its directions).
@@ -170,14 +171,16 @@ pub struct CubeLayout {
     /// face cell (col, row) -> face, `None` for unused cells.
     cells: Vec<Option<(CubeFace, bool)>>,
     /// Solid angle of each texel of one face (the same for every face and
-    /// symmetric under 180-degree rotation).
-    omega: Vec<f64>,
+    /// symmetric under 180-degree rotation). Shared by clones (the loaders
+    /// cache layouts and the streamed projection holds one: a 2048-pixel
+    /// face's two tables are 67 MB).
+    omega: Arc<[f64]>,
     /// Face coordinate of texel centres, `s_i = (2 i + 1) / f - 1`.
     centers: Vec<f64>,
     /// `1 / sqrt(s^2 + t^2 + 1)` at each texel centre of a face: the unit
     /// direction of a face texel is its signed, permuted `(s, t, 1)` times
-    /// this (the same table serves all six faces).
-    inv_len: Vec<f64>,
+    /// this (the same table serves all six faces). Shared by clones.
+    inv_len: Arc<[f64]>,
 }
 
 /// `A(x, y) = atan2(x y, sqrt(x^2 + y^2 + 1))`.
@@ -216,11 +219,11 @@ impl CubeLayout {
             }
         }
         Self {
-            inv_len,
+            inv_len: inv_len.into(),
             arr,
             f,
             cells,
-            omega,
+            omega: omega.into(),
             centers,
         }
     }
