@@ -3,7 +3,8 @@
 # of the same pixel count, end to end: `sh9 coeffs`, `sh9 irradiance` from
 # the nine coefficients and by the brute-force sum. Goal: within 1.5x.
 # Usage: bash benchmarks/disc.sh   (RUNS=N for more runs; SH9_BASE=an older
-# sh9 binary adds its `coeffs` on the angular map as a baseline; prints Markdown)
+# sh9 binary adds its `coeffs` on both disc maps as a baseline, timed in the
+# same rounds; prints Markdown). About 2-3 minutes with RUNS=7.
 source "$(dirname "$0")/common.sh"
 build_release
 ANG="$SHARED/probes/angular/grace_probe.hdr"           # 1000 x 1000
@@ -14,13 +15,16 @@ BEFORE=$(load_avg)
 for _ in $(seq "$RUNS"); do
     if [ -n "${SH9_BASE:-}" ]; then
         time_cmd base_ang "$SH9_BASE" coeffs "$ANG"
+        time_cmd base_ball "$SH9_BASE" coeffs --layout mirrorball "$ANG"
     fi
     time_cmd coeffs_ang "$SH9" coeffs "$ANG"
     time_cmd coeffs_ball "$SH9" coeffs --layout mirrorball "$ANG"
     time_cmd coeffs_lat "$SH9" coeffs "$LAT"
     time_cmd irr_ang "$SH9" irradiance "$ANG" -o "$WORK/i1.exr"
+    time_cmd irr_ball "$SH9" irradiance --layout mirrorball "$ANG" -o "$WORK/i3.exr"
     time_cmd irr_lat "$SH9" irradiance "$LAT" -o "$WORK/i2.exr"
     time_cmd brute_ang "$SH9" irradiance "$ANG" --method brute --size 16 -o "$WORK/b1.exr"
+    time_cmd brute_ball "$SH9" irradiance --layout mirrorball "$ANG" --method brute --size 16 -o "$WORK/b3.exr"
     time_cmd brute_lat "$SH9" irradiance "$LAT" --method brute --size 16 -o "$WORK/b2.exr"
 done
 AFTER=$(load_avg)
@@ -33,10 +37,10 @@ Angular and mirror ball: \`grace_probe.hdr\` (1000x1000, read as each
 layout); latlong: \`stpeters_latlong_1500x750.hdr\` box-resampled to
 1414x707 (999,698 pixels). Goal: disc within 1.5x of latlong.
 
-| command | angular ms (min, median) | mirror ball ms | latlong ms | angular / latlong (median, min) |
+| command | angular ms (min, median) | mirror ball ms | latlong ms | disc / latlong (median, min) |
 |---|---|---|---|---|
-| \`sh9 coeffs\` | $(stats coeffs_ang) | $(stats coeffs_ball) | $(stats coeffs_lat) | $(ratio coeffs_ang coeffs_lat); ball $(ratio coeffs_ball coeffs_lat) |
-$( [ -n "${SH9_BASE:-}" ] && echo "| \`sh9 coeffs\`, baseline binary \`$SH9_BASE\` | $(stats base_ang) | | | new / baseline on angular: $(ratio coeffs_ang base_ang) |" )
-| \`sh9 irradiance -o irr.exr\` (from the nine) | $(stats irr_ang) | | $(stats irr_lat) | $(ratio irr_ang irr_lat) |
-| \`sh9 irradiance --method brute --size 16\` | $(stats brute_ang) | | $(stats brute_lat) | $(ratio brute_ang brute_lat) |
+| \`sh9 coeffs\` | $(stats coeffs_ang) | $(stats coeffs_ball) | $(stats coeffs_lat) | angular $(ratio coeffs_ang coeffs_lat); ball $(ratio coeffs_ball coeffs_lat) |
+$( [ -n "${SH9_BASE:-}" ] && echo "| \`sh9 coeffs\`, baseline binary \`$SH9_BASE\` | $(stats base_ang) | $(stats base_ball) | | new / baseline: angular $(ratio coeffs_ang base_ang); ball $(ratio coeffs_ball base_ball) |" )
+| \`sh9 irradiance -o irr.exr\` (from the nine) | $(stats irr_ang) | $(stats irr_ball) | $(stats irr_lat) | angular $(ratio irr_ang irr_lat); ball $(ratio irr_ball irr_lat) |
+| \`sh9 irradiance --method brute --size 16\` | $(stats brute_ang) | $(stats brute_ball) | $(stats brute_lat) | angular $(ratio brute_ang brute_lat); ball $(ratio brute_ball brute_lat) |
 MD

@@ -60,16 +60,25 @@ fn mean_direction(n: usize, cell: Cell, k: &Kernel) -> Option<[f64; 3]> {
     let s = 2.0 / n as f64;
     let (xa, ya) = (cell.xa as f64 / n as f64, cell.ya as f64 / n as f64);
     let mut acc = [0.0f64; 3];
+    // A row of subsamples at a time through the batched map (the bits of
+    // Kernel::g and Kernel::dir per subsample), summed in the same order.
+    let (mut xs, mut us) = ([0.0; RIM_SUB], [0.0; RIM_SUB]);
+    let (mut rs, mut rc) = ([0.0; RIM_SUB], [0.0; RIM_SUB]);
     for sj in 0..RIM_SUB {
         let yy = ya + (sj as f64 + 0.5) * s / RIM_SUB as f64;
+        let mut len = 0;
         for si in 0..RIM_SUB {
             let xx = xa + (si as f64 + 0.5) * s / RIM_SUB as f64;
             let u = xx * xx + yy * yy;
-            if u >= 1.0 {
-                continue;
+            if u < 1.0 {
+                (xs[len], us[len]) = (xx, u);
+                len += 1;
             }
-            let g = k.g(u);
-            let d = k.dir(xx, yy, u);
+        }
+        k.radial_many(&us[..len], &mut rs[..len], &mut rc[..len]);
+        for i in 0..len {
+            let g = k.g_from_radial(rs[i]);
+            let d = [rs[i] * xs[i], rs[i] * yy, rc[i]];
             for c in 0..3 {
                 acc[c] += g * d[c];
             }

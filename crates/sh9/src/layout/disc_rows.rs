@@ -63,7 +63,7 @@ impl DiscTables {
                 let cell = Cell::new(n, i, j);
                 let place = cell.place(n);
                 if place == Place::Outside {
-                    continue;
+                    break; // so is every texel farther out in this row
                 }
                 **len = p + 1;
                 *om = octant.get(cell);

@@ -123,8 +123,9 @@ impl Kernel {
         }
     }
 
-    /// Solid-angle density `g` (sr per unit disc area) at `u = r^2 < 1`.
-    #[inline]
+    /// Solid-angle density `g` (sr per unit disc area) at `u = r^2 < 1`
+    /// (the tables use [`Kernel::g_from_radial`]).
+    #[cfg(test)]
     pub fn g(&self, u: f64) -> f64 {
         match self.map {
             RadialMap::Angular => PI * horner(&self.sinc, u),
@@ -132,8 +133,20 @@ impl Kernel {
         }
     }
 
-    /// Direction of disc point `(X, Y)` with `u = X^2 + Y^2 < 1`.
+    /// The density `g` from the radial part `s` of the direction at the
+    /// same point ([`Kernel::radial_many`]): the bits of `Kernel::g`
+    /// (the angular map's `g` is `pi` times the same series).
     #[inline]
+    pub fn g_from_radial(&self, s: f64) -> f64 {
+        match self.map {
+            RadialMap::Angular => PI * s,
+            RadialMap::MirrorBall => 4.0,
+        }
+    }
+
+    /// Direction of disc point `(X, Y)` with `u = X^2 + Y^2 < 1` (the
+    /// tables use [`Kernel::radial_many`], the same bits).
+    #[cfg(test)]
     pub fn dir(&self, xx: f64, yy: f64, u: f64) -> [f64; 3] {
         match self.map {
             RadialMap::Angular => {
@@ -182,7 +195,7 @@ impl Kernel {
 
     /// The radial parts `(s, c)` of the direction at each `u = r^2 < 1`
     /// of a batch: the direction of disc point `(X, Y)` is
-    /// `(s X, s Y, c)`, the bits of [`Kernel::dir`].
+    /// `(s X, s Y, c)`, the bits of `Kernel::dir`.
     pub fn radial_many(&self, u: &[f64], s: &mut [f64], c: &mut [f64]) {
         match self.map {
             RadialMap::Angular => {
@@ -247,6 +260,13 @@ mod tests {
         }
         for i in 0..u.len() {
             assert_eq!(h[i], k.h(u[i]));
+        }
+        for map in [RadialMap::Angular, RadialMap::MirrorBall] {
+            let k = Kernel::new(map);
+            k.radial_many(&u, &mut rs, &mut rc);
+            for i in 0..u.len() {
+                assert_eq!(k.g_from_radial(rs[i]).to_bits(), k.g(u[i]).to_bits());
+            }
         }
         assert!((k.g(0.0) - PI * PI).abs() < 1e-14);
     }
