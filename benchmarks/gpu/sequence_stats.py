@@ -3,7 +3,11 @@ spot command): per pair of consecutive frames, the largest and the mean
 absolute difference in 8-bit sRGB codes over every pixel and channel, and
 the mean colour of a centre window (where the mesh is) per frame, so that a
 flicker (a jump much larger than its neighbours) or a lighting that does not
-turn with the background shows as numbers.
+turn with the background shows as numbers. The last line's flicker index is
+the largest ratio of one pair's mean change to the mean of the two pairs
+beside it: about 1 for a smooth turn, 2 or more where one frame jumps.
+Render with `--background '#000000'` to see the lighting of the mesh alone
+(the turning background otherwise dominates the changes).
 
     .venv/bin/python benchmarks/gpu/sequence_stats.py spot_0000.png ... spot_0059.png
 """
@@ -39,8 +43,11 @@ def main(paths: list[str]) -> None:
             means.append(d.mean())
             line += f"; vs previous max {d.max():.0f} mean {d.mean():.2f}"
         print(line)
+    flicker = max((means[i] / (0.5 * (means[i - 1] + means[i + 1])) for i in range(1, len(means) - 1)
+                   if means[i - 1] + means[i + 1] > 0), default=float("nan"))
     print(f"{len(frames)} frames; frame to frame: max {max(worst):.0f} codes, "
-          f"mean of means {np.mean(means):.2f}, largest mean {max(means):.2f}")
+          f"mean of means {np.mean(means):.2f}, largest mean {max(means):.2f}, "
+          f"flicker index {flicker:.2f}")
 
 
 if __name__ == "__main__":

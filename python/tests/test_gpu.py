@@ -14,6 +14,8 @@ SH9_REQUIRE_GPU=1 (scripts/test.sh sets it) both fail instead.
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -95,9 +97,27 @@ def test_unsupported_layout_and_bad_texture_raise_value_error(adapter: str) -> N
         sh9.gpu_project(latlong_image(8), "latlong", texture="rgb8")
 
 
-@pytest.mark.skipif(sh9.HAS_GPU_FEATURE, reason="built with the gpu feature: the no-support error cannot occur")
-def test_without_gpu_support_the_error_says_so() -> None:
-    img = latlong_image(8)
-    assert sh9.gpu_adapter() is None
-    with pytest.raises(RuntimeError, match="no GPU support"):
-        sh9.gpu_project(img, "latlong")
+NO_ADAPTER = """
+import numpy as np, sh9
+img = np.ones((8, 16, 3), np.float32)
+assert sh9.gpu_adapter() is None, sh9.gpu_adapter()
+try:
+    sh9.gpu_project(img, "latlong")
+except RuntimeError as e:
+    print(e)
+else:
+    raise SystemExit("gpu_project returned without an adapter")
+"""
+
+
+def test_without_an_adapter_or_gpu_support_the_error_says_which() -> None:
+    # Runs in every build (no adapter fixture): in a child process the
+    # Vulkan loader sees no driver (VK_ICD_FILENAMES) and wgpu is held to
+    # Vulkan (WGPU_BACKEND), so even Mesa lavapipe is hidden. With the gpu
+    # feature the RuntimeError says no adapter could be opened; without it,
+    # that this build has no GPU support.
+    env = dict(os.environ, VK_ICD_FILENAMES="/nonexistent/sh9-no-driver.json", WGPU_BACKEND="vulkan")
+    r = subprocess.run([sys.executable, "-c", NO_ADAPTER], env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    want = "no GPU adapter could be opened" if sh9.HAS_GPU_FEATURE else "no GPU support"
+    assert want in r.stdout, r.stdout

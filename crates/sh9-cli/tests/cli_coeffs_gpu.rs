@@ -112,3 +112,26 @@ fn an_unknown_adapter_is_a_clear_error() {
         "{err}"
     );
 }
+
+/// No adapter at all: the Vulkan loader pointed at no driver
+/// (`VK_ICD_FILENAMES`) and wgpu held to Vulkan (`WGPU_BACKEND`, which sh9
+/// honours as any wgpu program does), so even Mesa lavapipe is hidden.
+/// One line on stderr saying what to install, exit 1, nothing on stdout.
+#[test]
+fn no_adapter_is_one_line_naming_what_to_install() {
+    let path = probe("latlong/grace_latlong_512x256.hdr");
+    let o = sh9_testkit::cli::sh9()
+        .args(["coeffs", "--gpu", "--json", &path])
+        .env("VK_ICD_FILENAMES", "/nonexistent/sh9-no-driver.json")
+        .env("WGPU_BACKEND", "vulkan")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(o.stdout.is_empty());
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("no GPU adapter") && err.contains("mesa-vulkan-drivers"),
+        "{err}"
+    );
+}

@@ -160,3 +160,70 @@ fn sun_is_drawn_in_the_background_where_it_lights_from() {
     assert!(with_sun >= 10, "the sun disc shows in {with_sun} pixels");
     assert_eq!(saturated("rotate"), 0);
 }
+
+/// Issue 13's done-when, "lighting turns with the background": frame i of
+/// `--frames 3` (the environment turned by 120 i degrees on the GPU, the
+/// coefficients projected there) is the static render with `--rotate-env
+/// 120i,0,0` (CPU projection, `sh9::rotation`, the same background lookup),
+/// linear EXR value for value. Bound: 2e-3 of each value (+1e-6). The
+/// GPU's coefficients of a turned map are within 1e-4 relative L2 of the
+/// rotated ones (tests/gpu_dynamic.rs; 1e-7 measured), far below the
+/// `Rgba16Float` target's step (2^-10 relative at most), so a value may at
+/// worst round to the neighbouring half: 2e-3 allows that and still fails
+/// for a turn the wrong way (frame 1 against the 240-degree render, checked
+/// here to differ in most of the image) or a background that does not turn.
+#[test]
+fn rotated_frames_are_the_static_renders_of_the_rotated_environment() {
+    if !have_gpu() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let env = probe("latlong/grace_latlong_512x256.hdr");
+    let render = |extra: &[&str], out: &str| {
+        let out = dir.path().join(out);
+        let mut args = vec!["render", "--env", &env, "--size", "40x40"];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["-o", out.to_str().unwrap()]);
+        let (code, err) = run(&args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+    };
+    let load = |name: &str| sh9_io::load(&dir.path().join(name)).unwrap().image.data;
+    render(&["--frames", "3"], "anim.exr");
+    let statics: Vec<Vec<f32>> = [0, 120, 240]
+        .iter()
+        .map(|yaw| {
+            let name = format!("static_{yaw}.exr");
+            render(&["--rotate-env", &format!("{yaw},0,0")], &name);
+            load(&name)
+        })
+        .collect();
+    // Values outside the bound, and the largest difference.
+    let compare = |a: &[f32], b: &[f32]| -> (usize, f32) {
+        assert_eq!(a.len(), b.len());
+        let off = a
+            .iter()
+            .zip(b)
+            .filter(|(x, y)| (*x - *y).abs() > 2e-3 * y.abs() + 1e-6)
+            .count();
+        let worst = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f32::max);
+        (off, worst)
+    };
+    for (i, want) in statics.iter().enumerate() {
+        let (off, worst) = compare(&load(&format!("anim_{i:04}.exr")), want);
+        eprintln!("frame {i}: {off} values outside the bound, largest difference {worst:.3e}");
+        assert_eq!(off, 0, "frame {i}: largest difference {worst}");
+    }
+    let (off, _) = compare(&load("anim_0001.exr"), &statics[2]);
+    eprintln!(
+        "frame 1 against the 240-degree render: {off} of {} values differ",
+        statics[2].len()
+    );
+    assert!(
+        off > statics[2].len() / 2,
+        "a turn the wrong way differs in only {off} values"
+    );
+}

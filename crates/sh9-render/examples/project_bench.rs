@@ -1,5 +1,6 @@
 //! GPU projection vs the CPU core, in the same run, and the per-frame cost
-//! of dynamic against static lighting. Median of repeated runs; the
+//! of dynamic against static lighting. Median of repeated runs (static and
+//! dynamic frames interleaved); the
 //! adapter, its timer and the load average are printed with every figure.
 //!
 //! GPU time is measured two ways: the projection pass's own duration from
@@ -108,7 +109,7 @@ fn projection_table(
     gpu: &Gpu,
     projector: &GpuProjector,
     timer: Option<&Timer>,
-) -> Result<(), RenderError> {
+) -> Result<f64, RenderError> {
     println!(
         "| map | CPU core (ms, {} threads) | GPU pass, timestamps (ms) | GPU fenced wall (ms) | GPU / CPU | load |",
         std::thread::available_parallelism().map_or(1, |n| n.get())
@@ -121,6 +122,7 @@ fn projection_table(
         ("cube 6x256^2", LayoutKind::Faces, 256, 6 * 256),
         ("cube 6x512^2", LayoutKind::Faces, 512, 6 * 512),
     ];
+    let mut cube256 = f64::NAN;
     for (name, kind, w, h) in cases {
         let data: Vec<f32> = (0..3 * w * h).map(|i| (i % 97) as f32 * 0.01).collect();
         let img = sh9::ImageView::new(w, h, &data).unwrap();
@@ -144,8 +146,11 @@ fn projection_table(
             best / cpu,
             load()
         );
+        if w == 256 {
+            cube256 = best;
+        }
     }
-    Ok(())
+    Ok(cube256)
 }
 
 /// Static vs dynamic lighting of one `w x h` frame of a sphere under a
@@ -164,18 +169,28 @@ fn frame_costs(
     let c = sh9::project(&img, &EnvLayout::new(LayoutKind::LatLong, ew, eh).unwrap()).unwrap();
     let s = RenderSettings::new(w, h, Lighting::from_coeffs(&c));
     let mut target = r.target(&s)?;
-    let st = median_ms(9, || {
-        r.draw(&mut target, &scene, &s).unwrap();
-        r.finish().unwrap();
-    });
+    // Interleaved: a static frame, then a dynamic one, nine times, so that
+    // a change of load hits both alike.
+    let (mut st, mut dy) = (Vec::new(), Vec::new());
     let mut k = 0.0;
-    let dy = median_ms(9, || {
+    for rep in 0..10 {
+        let t = Instant::now();
+        r.draw(&mut target, &scene, &s)?;
+        r.finish()?;
+        let t_st = t.elapsed().as_secs_f64() * 1e3;
         k += 0.1;
         let f = EnvFrame { yaw: k, sun: None };
-        r.draw_dynamic(&mut target, &scene, &s, &dynamic, &f)
-            .unwrap();
-        r.finish().unwrap();
-    });
+        let t = Instant::now();
+        r.draw_dynamic(&mut target, &scene, &s, &dynamic, &f)?;
+        r.finish()?;
+        let t_dy = t.elapsed().as_secs_f64() * 1e3;
+        // The first pair warms the pipelines up and is not counted.
+        if rep > 0 {
+            st.push(t_st);
+            dy.push(t_dy);
+        }
+    }
+    let (st, dy) = (median(st), median(dy));
     Ok((st, dy))
 }
 
@@ -201,11 +216,13 @@ fn main() -> Result<(), RenderError> {
         }
     );
     println!();
-    projection_table(&gpu, &projector, timer.as_ref())?;
+    let info = gpu.info.to_string();
+    let cube256 = projection_table(&gpu, &projector, timer.as_ref())?;
     let r = Renderer::new(gpu)?;
     println!();
     println!("| frame (sphere, 1024x512 sky) | static (ms) | dynamic: rotate + project + relight (ms) | dynamic - static (ms) | dynamic / static | load |");
     println!("|---|---|---|---|---|---|");
+    let mut share_1080p = f64::NAN;
     for (w, h) in [(512, 512), (1920, 1080)] {
         let (st, dy) = frame_costs(&r, &projector, w, h)?;
         println!(
@@ -214,6 +231,20 @@ fn main() -> Result<(), RenderError> {
             dy / st,
             load()
         );
+        share_1080p = (dy - st) / st;
     }
+    // Issue 13's targets for a real GPU; on a software adapter (lavapipe,
+    // llvmpipe, SwiftShader) they are printed but mean little.
+    println!();
+    let verdict = |ok: bool| if ok { "met" } else { "not met" };
+    println!(
+        "target, 6x256^2 cube projected in under 0.1 ms: {cube256:.3} ms, {} (adapter {info})",
+        verdict(cube256 < 0.1)
+    );
+    println!(
+        "target, dynamic lighting under 5% of a 1080p frame: {:.1}%, {} (adapter {info})",
+        100.0 * share_1080p,
+        verdict(share_1080p < 0.05)
+    );
     Ok(())
 }

@@ -17,8 +17,8 @@ use std::sync::Arc;
 pub enum Animate {
     /// The environment (lighting and background) turns about +y.
     Rotate,
-    /// A sun disc moves about +y across the sky (lighting only; the
-    /// background shows the map without it).
+    /// A sun disc moves about +y across the sky; it lights the mesh and is
+    /// drawn in the background where it lights from.
     Sun,
 }
 
