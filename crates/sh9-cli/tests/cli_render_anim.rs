@@ -108,11 +108,14 @@ fn bad_animation_values_are_usage_errors() {
 
 /// Regression (issue 13, item 3): with `--animate sun` the sun lit the mesh
 /// but the background was drawn from the sky without it. A dark sky with a
-/// 4-degree sun 24 degrees off the view axis, toward a corner, outside the
-/// sphere (which spans 18 degrees of the default 40-degree view): the disc
-/// (radiance 20, linear tone map) saturates its pixels; the sphere, lit by
-/// at most 20 x 0.015 sr / pi = 0.1 from it, does not; the same frame with
-/// `--animate rotate` (no sun) has no saturated pixel at all.
+/// 4-degree sun 24 degrees off the probe's -z or +z axis, toward a corner:
+/// the default camera looks along one of the two (which one is the render
+/// frame's choice, README "Rendering frame"), so one of the two suns is in
+/// view outside the sphere (which spans 18 degrees of the 40-degree view)
+/// and the other behind the camera. The disc (radiance 20, linear tone map)
+/// saturates its pixels; the sphere, lit by at most 20 x 0.015 sr / pi = 0.1
+/// from it, does not; the same frame with `--animate rotate` (no sun) has
+/// no saturated pixel at all.
 #[test]
 fn sun_is_drawn_in_the_background_where_it_lights_from() {
     if !have_gpu() {
@@ -126,8 +129,8 @@ fn sun_is_drawn_in_the_background_where_it_lights_from() {
         pfm.extend_from_slice(&0.02f32.to_le_bytes());
     }
     std::fs::write(&sky, pfm).unwrap();
-    let saturated = |anim: &str| -> usize {
-        let out = dir.path().join(format!("{anim}.png"));
+    let saturated = |anim: &str, sun_dir: &str, name: &str| -> usize {
+        let out = dir.path().join(format!("{name}.png"));
         let (code, err) = run(&[
             "render",
             "--env",
@@ -137,7 +140,7 @@ fn sun_is_drawn_in_the_background_where_it_lights_from() {
             "--animate",
             anim,
             "--sun-dir",
-            "0.2876,0.2876,-0.9135",
+            sun_dir,
             "--sun-size",
             "4",
             "--sun-radiance",
@@ -148,7 +151,7 @@ fn sun_is_drawn_in_the_background_where_it_lights_from() {
             out.to_str().unwrap(),
         ]);
         assert_eq!(code, 0, "{err}");
-        let img = sh9_io::load(&dir.path().join(format!("{anim}_0000.png")))
+        let img = sh9_io::load(&dir.path().join(format!("{name}_0000.png")))
             .unwrap()
             .image;
         img.data
@@ -156,9 +159,12 @@ fn sun_is_drawn_in_the_background_where_it_lights_from() {
             .filter(|p| p.iter().all(|&v| v >= 0.95))
             .count()
     };
-    let with_sun = saturated("sun");
-    assert!(with_sun >= 10, "the sun disc shows in {with_sun} pixels");
-    assert_eq!(saturated("rotate"), 0);
+    let minus_z = saturated("sun", "0.2876,0.2876,-0.9135", "minus_z");
+    let plus_z = saturated("sun", "0.2876,0.2876,0.9135", "plus_z");
+    let (seen, behind) = (minus_z.max(plus_z), minus_z.min(plus_z));
+    assert!(seen >= 10, "the sun disc shows in {seen} pixels");
+    assert_eq!(behind, 0, "the sun behind the camera shows");
+    assert_eq!(saturated("rotate", "0.2876,0.2876,-0.9135", "rotate"), 0);
 }
 
 /// Issue 13's done-when, "lighting turns with the background": frame i of
