@@ -236,13 +236,18 @@ fn main() -> Result<(), RenderError> {
     // Issue 13's targets for a real GPU; on a software adapter (lavapipe,
     // llvmpipe, SwiftShader) they are printed but mean little.
     println!();
+    let software = if r.gpu.info.device_type == "Cpu" {
+        "; a software adapter, not the hardware the targets are for"
+    } else {
+        ""
+    };
     let verdict = |ok: bool| if ok { "met" } else { "not met" };
     println!(
-        "target, 6x256^2 cube projected in under 0.1 ms: {cube256:.3} ms, {} (adapter {info})",
+        "target, 6x256^2 cube projected in under 0.1 ms: {cube256:.3} ms, {} (adapter {info}{software})",
         verdict(cube256 < 0.1)
     );
     println!(
-        "target, dynamic lighting under 5% of a 1080p frame: {:.1}%, {} (adapter {info})",
+        "target, dynamic lighting under 5% of a 1080p frame: {:.1}%, {} (adapter {info}{software})",
         100.0 * share_1080p,
         verdict(share_1080p < 0.05)
     );
