@@ -3,7 +3,8 @@
 # (issue 13's done-when), its command line read from README.md and rendered
 # twice in a temporary folder: as the README gives it, and with a black
 # background so that the frame-to-frame figures are the lighting of the mesh
-# alone; benchmarks/gpu/sequence_stats.py on both. Prints one Markdown section: the time, the adapter, the figures.
+# alone; benchmarks/gpu/sequence_stats.py on both. Prints one Markdown
+# section: the time, the adapter, the figures.
 # The binary: $SH9_BIN, else the shared debug build (scripts/debug-bin.sh,
 # the one the tests use). Needs the venv (scripts/setup.d/20-python.sh).
 #
