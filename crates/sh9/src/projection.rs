@@ -15,7 +15,9 @@ use crate::error::Error;
 use crate::image::ImageView;
 use crate::layout::{EnvLayout, LatLong, Layout};
 
+mod cube_row;
 mod disc;
+pub mod lanes;
 mod stream;
 pub use stream::StreamProjector;
 
@@ -116,12 +118,50 @@ pub fn project_detailed(img: &ImageView, layout: &EnvLayout) -> Result<Projectio
     })
 }
 
+/// [`project_detailed`] with every product and sum in f64 (no f32 lanes):
+/// the reference the f32-lane kernels' error bound ([`lanes`]) is proved
+/// against; slower on latlong and cube maps, the same on the disc layouts.
+///
+/// # Errors
+/// [`Error::ImageLayoutMismatch`] when the image and layout sizes differ.
+pub fn project_f64(img: &ImageView, layout: &EnvLayout) -> Result<Projection, Error> {
+    Error::check_image_layout(img, layout)?;
+    let acc = rows_reduce(img.height, |y| row_sum_f64(layout, img.row(y), y));
+    Ok(Projection {
+        coeffs: acc.coeffs(),
+        solid_angle_sum: acc.solid_angle(),
+    })
+}
+
 /// The sums of row `y` of an image laid out as `layout` (`row`: its
 /// `3 * width` floats): the one per-row kernel of [`project_detailed`] and
-/// [`StreamProjector`], so both give the same bits.
+/// [`StreamProjector`], so both give the same bits. Latlong and cube rows
+/// go through the f32-lane kernels ([`lanes`]).
 pub(crate) fn row_sum(layout: &EnvLayout, row: &[f32], y: usize) -> Accumulator {
     match layout {
-        EnvLayout::LatLong(ll) => latlong_row(row, ll, y),
+        EnvLayout::LatLong(ll) => {
+            let cols = ll.column_integrals();
+            let exact = [
+                &cols.cos[..],
+                &cols.sin[..],
+                &cols.cos2[..],
+                &cols.sincos[..],
+            ];
+            let mut s = lanes::latlong_sums(row, ll.column_lanes(), exact);
+            for ch in 0..3 {
+                s[0][ch] *= cols.dphi;
+            }
+            latlong_row(s, ll, y)
+        }
+        EnvLayout::Cube(c) => cube_row::cube_row(row, c, y),
+        _ => row_sum_f64(layout, row, y),
+    }
+}
+
+/// The all-f64 per-row kernel of [`project_f64`].
+fn row_sum_f64(layout: &EnvLayout, row: &[f32], y: usize) -> Accumulator {
+    match layout {
+        EnvLayout::LatLong(ll) => latlong_row(column_sums(row, ll.column_integrals()), ll, y),
         EnvLayout::Angular(d) | EnvLayout::MirrorBall(d) => disc::disc_row(row, d, y),
         EnvLayout::Cube(c) => {
             let mut acc = Accumulator::new();
@@ -145,7 +185,8 @@ pub fn project_generic(img: &ImageView, layout: &(impl Layout + ?Sized)) -> Proj
 }
 
 /// Sums over one latlong row of `L` times the column integrals of
-/// `1, cos, sin, cos^2, sin cos` (`s[k][channel]`). Two columns per step with
+/// `1, cos, sin, cos^2, sin cos` (`s[k][channel]`), all in f64 (the
+/// [`project_f64`] kernel; [`lanes::latlong_sums`] is the f32-lane one). Two columns per step with
 /// separate accumulators: independent dependency chains the compiler can
 /// pair into SIMD lanes (measured 2x faster than one column per step).
 #[inline]
@@ -281,10 +322,9 @@ fn generic_row(img: &ImageView, layout: &(impl Layout + ?Sized), y: usize) -> Ac
 /// `Y2-2 = k2m st ct sp`, `Y2-1 = k2m st ct cp`, `Y20 = k20 (3 st^2 cp^2 - 1)`,
 /// `Y21 = k2m st^2 sp cp`, `Y22 = k22 (st^2 (1 - cp^2) - ct^2)`.
 /// The row needs the sums over columns of `L` times the column integrals of
-/// `1, cp, sp, cp^2, sp cp` (5 multiply-adds per channel and texel), then
-/// the row's polar integrals ([`crate::layout::latlong::RowIntegrals`]).
-fn latlong_row(row: &[f32], ll: &LatLong, y: usize) -> Accumulator {
-    let s = column_sums(row, ll.column_integrals());
+/// `1, cp, sp, cp^2, sp cp` (`s`, 5 multiply-adds per channel and texel),
+/// then the row's polar integrals ([`crate::layout::latlong::RowIntegrals`]).
+fn latlong_row(s: [[f64; 3]; 5], ll: &LatLong, y: usize) -> Accumulator {
     let k: BasisConsts = basis::consts();
     let p = ll.row_integrals(y);
     let mut acc = Accumulator::new();

@@ -384,7 +384,10 @@ mod tests {
             height: lay.height(),
             data,
         };
-        crate::project(&view, lay).unwrap()
+        // The all-f64 projection: these tests check the rotation to 1e-9,
+        // below the f32-lane kernels' rounding (`projection::lanes`, up to
+        // ~1e-6 of the total flux).
+        crate::projection::project_f64(&view, lay).unwrap().coeffs
     }
 
     #[test]

@@ -5,7 +5,7 @@
 mod common;
 use common::*;
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
-use sh9::projection::project_detailed;
+use sh9::projection::{project_detailed, project_f64};
 use sh9::sh::{self, basis::Basis, rotate, ShN};
 use sh9::ImageView;
 use std::f64::consts::PI;
@@ -103,14 +103,16 @@ fn first_nine_are_bit_identical() {
 /// and a frame rotation) equals the closed forms for l <= 2: 1e-12 of the
 /// largest coefficient (the same sums over ~1,000 texels in another order
 /// and form, each rounding ~1e-16 relative; measured 2.0e-15 at most, on
-/// the latlong, where the texel integrals differ most in form).
+/// the latlong, where the texel integrals differ most in form). The closed
+/// forms in f64 (`project_f64`): the f32-lane kernels that `sh9 coeffs`
+/// runs are checked against them to their own bound in `lanes_bound.rs`.
 #[test]
 fn general_path_equals_closed_forms_for_l_up_to_2() {
     for kind in LayoutKind::ALL {
         let l = layout(kind, 24);
         let data = test_image(&l);
         let img = ImageView::new(l.width(), l.height(), &data).unwrap();
-        let nine = project_detailed(&img, &l).unwrap().coeffs;
+        let nine = project_f64(&img, &l).unwrap().coeffs;
         let general = sh::project_generic(&img, &l, 3).unwrap().nine();
         let e = rel_max(&general, &nine);
         assert!(e < 1e-12, "{}: {e}", kind.name());
@@ -120,6 +122,8 @@ fn general_path_equals_closed_forms_for_l_up_to_2() {
 /// Latlong texels integrate the basis exactly: against an independent
 /// 12x12-point Gauss rule over every texel of a 16x8 map (exact to ~1e-15
 /// for the degree-8 integrand over a texel), 9 bands, 1e-12 of the largest.
+/// Every band through the general f64 machinery (`project_generic`; l <= 2
+/// of `sh::project` are the f32-lane nine, within `lanes_bound.rs`'s bound).
 #[test]
 fn latlong_texel_integrals_are_exact() {
     let (w, h, bands) = (16, 8, 9);
@@ -128,7 +132,7 @@ fn latlong_texel_integrals_are_exact() {
         .map(|i| ((i * 37 % 101) as f32) / 50.0)
         .collect();
     let img = ImageView::new(w, h, &data).unwrap();
-    let got = sh::project(&img, &l, bands).unwrap();
+    let got = sh::project_generic(&img, &l, bands).unwrap();
     let rule = sh9::quadrature::gauss_legendre(12);
     let basis = Basis::new(bands);
     let mut want = vec![[0.0f64; 3]; bands * bands];
@@ -243,7 +247,9 @@ fn rotation_matches_rotating_the_map_and_projecting() {
 /// same f32 values, so only the order of the sums over 131,072 texels and
 /// the rotation's rounding differ: measured 1.4e-15 relative L2; the bound
 /// 1e-9 is loose on purpose, since the exact column shift makes any real
-/// error (a wrong sign or axis) O(1).
+/// error (a wrong sign or axis) O(1). All bands in f64 (`project_generic`):
+/// the f32 lanes' blocks do not move with the columns, so their rounding
+/// (up to 1.25e-6 of the flux) would not cancel.
 #[test]
 fn real_probe_yaw_by_columns_equals_rotation() {
     let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -255,7 +261,7 @@ fn real_probe_yaw_by_columns_equals_rotation() {
     let l = EnvLayout::new(LayoutKind::LatLong, w, h).unwrap();
     let view = ImageView::new(w, h, &img.data).unwrap();
     let bands = 8;
-    let c = sh::project(&view, &l, bands).unwrap();
+    let c = sh::project_generic(&view, &l, bands).unwrap();
     let k = 37; // columns
     let mut shifted = vec![0.0f32; img.data.len()];
     for y in 0..h {
@@ -266,7 +272,7 @@ fn real_probe_yaw_by_columns_equals_rotation() {
         }
     }
     let sv = ImageView::new(w, h, &shifted).unwrap();
-    let cs = sh::project(&sv, &l, bands).unwrap();
+    let cs = sh::project_generic(&sv, &l, bands).unwrap();
     // Moving texels right by k columns turns phi (from +z toward +x, about +y)
     // by 2 pi k / W: a rotation about +y by that angle.
     let r = sh9::rotation::rot_y(2.0 * PI * k as f64 / w as f64);

@@ -3,7 +3,7 @@
 mod common;
 use common::*;
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
-use sh9::projection::{project_detailed, project_generic, project_samples, Sample};
+use sh9::projection::{project_detailed, project_f64, project_generic, project_samples, Sample};
 use sh9::{ImageView, ShCoeffs};
 use std::f64::consts::PI;
 
@@ -17,28 +17,42 @@ fn project_fn(kind: LayoutKind, size: usize, f: impl Fn([f64; 3]) -> [f64; 3]) -
 #[test]
 fn constant_environment_has_only_l00() {
     // L = c everywhere: L00 = c * integral Y00 = c * sqrt(4 pi), all others 0.
-    // L00 is exact to rounding for every layout (exact solid angles). The
-    // others: latlong integrates the basis exactly over each texel and cube
-    // grids are symmetric, so they vanish to rounding (1e-9); disc layouts
-    // take the basis at texel centres, whose midpoint-rule error is O(h^2)
-    // (measured 1.7e-3 of L00 at 32x32, so ~2e-6 at 1000x1000; bound 1e-5).
+    // In f64 (`project_f64`) L00 is exact to rounding for every layout
+    // (exact solid angles, 1e-9). The others: latlong integrates the basis
+    // exactly over each texel and cube grids are symmetric, so they vanish
+    // to rounding (1e-9); disc layouts take the basis at texel centres,
+    // whose midpoint-rule error is O(h^2) (measured 1.7e-3 of L00 at 32x32,
+    // so ~2e-6 at 1000x1000; bound 1e-5). The f32-lane path of latlong and
+    // cube maps (`project_detailed`) is within the proven lanes bound of
+    // that (`common::lanes_bound`, 1.25e-6 of the flux).
+    let f = |_: [f64; 3]| [1.0, 2.0, 0.5];
     for kind in LayoutKind::ALL {
         let (size, tol) = match kind {
             LayoutKind::Angular | LayoutKind::MirrorBall => (1000, 1e-5),
             _ => (32, 1e-9),
         };
-        let c = project_fn(kind, size, |_| [1.0, 2.0, 0.5]);
+        let l = layout(kind, size);
+        let data = render(&l, f);
+        let img = ImageView::new(l.width(), l.height(), &data).unwrap();
+        let exact = project_f64(&img, &l).unwrap().coeffs;
+        let fast = project_detailed(&img, &l).unwrap().coeffs;
+        let bound = lanes_bound(&l, &data);
         let want = (4.0 * PI).sqrt();
         for (ch, s) in [1.0, 2.0, 0.5].iter().enumerate() {
-            assert!(
-                (c.c[0][ch] - s * want).abs() < 1e-9,
-                "{}: {:?}",
-                kind.name(),
-                c.c[0]
-            );
+            for (c, extra) in [(&exact, 0.0), (&fast, bound[0][ch])] {
+                let e = (c.c[0][ch] - s * want).abs();
+                assert!(e < 1e-9 + extra, "{}: {:?}", kind.name(), c.c[0]);
+            }
             for i in 1..9 {
-                let rel = c.c[i][ch].abs() / (s * want);
-                assert!(rel < tol, "{} L{i}: {}", kind.name(), c.c[i][ch]);
+                for (c, extra) in [(&exact, 0.0), (&fast, bound[i][ch])] {
+                    let rel = c.c[i][ch].abs() / (s * want);
+                    assert!(
+                        rel < tol + extra / (s * want),
+                        "{} L{i}: {}",
+                        kind.name(),
+                        c.c[i][ch]
+                    );
+                }
             }
         }
     }
@@ -197,7 +211,9 @@ fn sample_stream_equals_buffer_projection() {
     let f = |d: [f64; 3]| [1.0 + d[0], 1.0 - d[1], d[2] * d[2]];
     let data = render(&l, f);
     let img = ImageView::new(l.width(), l.height(), &data).unwrap();
-    let a = project_detailed(&img, &l).unwrap().coeffs;
+    // The f64 path takes the same products per texel as the samples (the
+    // f32-lane path is checked against it in `lanes_bound.rs`).
+    let a = project_f64(&img, &l).unwrap().coeffs;
     let mut samples = Vec::new();
     for y in 0..l.height() {
         for x in 0..l.width() {

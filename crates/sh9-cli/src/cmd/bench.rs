@@ -57,6 +57,8 @@ pub struct BenchArgs {
 }
 
 pub(crate) fn median_ms(repeats: usize, mut f: impl FnMut()) -> f64 {
+    // One untimed run first: page faults, the thread pool waking, caches.
+    f();
     let mut t: Vec<f64> = (0..repeats.max(1))
         .map(|_| {
             let s = Instant::now();
@@ -70,13 +72,23 @@ pub(crate) fn median_ms(repeats: usize, mut f: impl FnMut()) -> f64 {
 
 /// The streaming-read baseline: one pass over the buffer summing each
 /// channel in f64 (the least any projection must do: read every float once
-/// and accumulate it at the projection's precision).
+/// and accumulate it), with 12 accumulators (four texels of three
+/// channels) so the loop is bound by the reads, not by the latency of one
+/// chain of additions.
 fn streaming_sum(data: &[f32]) -> [f64; 3] {
+    let mut a = [0.0f64; 12];
+    let mut chunks = data.chunks_exact(12);
+    for c in &mut chunks {
+        for i in 0..12 {
+            a[i] += c[i] as f64;
+        }
+    }
     let mut s = [0.0f64; 3];
-    for px in data.chunks_exact(3) {
-        s[0] += px[0] as f64;
-        s[1] += px[1] as f64;
-        s[2] += px[2] as f64;
+    for (i, v) in a.iter().enumerate() {
+        s[i % 3] += v;
+    }
+    for (i, v) in chunks.remainder().iter().enumerate() {
+        s[i % 3] += *v as f64;
     }
     s
 }
@@ -101,8 +113,8 @@ pub fn run(args: BenchArgs) -> Result<()> {
     if args.stream {
         return crate::cmd::bench_stream::table(&args.files, args.repeats);
     }
-    println!("| map | threads | layout build ms | projection ms | ns/texel | streaming read ms | ratio projection/read |");
-    println!("|---|---|---|---|---|---|---|");
+    println!("| map | threads | layout build ms | projection ms | ns/texel | all-f64 projection ms | streaming read ms | ratio projection/read |");
+    println!("|---|---|---|---|---|---|---|---|");
     for (kind, w, h) in [
         (LayoutKind::LatLong, 1024, 512),
         (LayoutKind::LatLong, 4096, 2048),
@@ -125,6 +137,10 @@ pub fn run(args: BenchArgs) -> Result<()> {
                 let proj = median_ms(args.repeats, || {
                     std::hint::black_box(sh9::project(&img, &layout).unwrap());
                 });
+                // The same sums with every product in f64 (no f32 lanes).
+                let f64_ms = median_ms(args.repeats, || {
+                    std::hint::black_box(sh9::projection::project_f64(&img, &layout).unwrap());
+                });
                 // The baseline is single-threaded by nature; with N threads
                 // it is split over rows the same way for a fair ratio.
                 let read = median_ms(args.repeats, || {
@@ -137,7 +153,7 @@ pub fn run(args: BenchArgs) -> Result<()> {
                 });
                 let texels = (w * h) as f64;
                 println!(
-                    "| {} {w}x{h} | {threads} | {build:.2} | {proj:.3} | {:.2} | {read:.3} | {:.2} |",
+                    "| {} {w}x{h} | {threads} | {build:.2} | {proj:.3} | {:.2} | {f64_ms:.3} | {read:.3} | {:.2} |",
                     kind.name(),
                     proj * 1e6 / texels,
                     proj / read
@@ -198,5 +214,9 @@ mod tests {
             super::streaming_sum(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]),
             [5.0, 7.0, 9.0]
         );
+        // Past one 12-float step: the accumulators and the remainder.
+        let v: Vec<f32> = (0..30).map(|i| i as f32).collect();
+        let want = [0, 1, 2].map(|c| (0..10).map(|t| (3 * t + c) as f64).sum::<f64>());
+        assert_eq!(super::streaming_sum(&v), want);
     }
 }

@@ -181,6 +181,21 @@ pub struct CubeLayout {
     /// direction of a face texel is its signed, permuted `(s, t, 1)` times
     /// this (the same table serves all six faces). Shared by clones.
     inv_len: Arc<[f64]>,
+    /// The f32 tables of the f32-lane projection kernel (shared by clones).
+    lanes: FaceLanes,
+    /// Sum of the solid angles of each row of a face.
+    row_omega: Vec<f64>,
+}
+
+/// Per-texel f32 tables of one cube face (shared by the six faces; `f x f`
+/// each, row-major): `dOmega`, `dOmega l` and `dOmega l^2` with
+/// `l = 1 / |(s, t, 1)|`, and `s` per column.
+#[derive(Clone, Debug)]
+pub(crate) struct FaceLanes {
+    /// `[dOmega, dOmega l, dOmega l^2]`, `f^2` floats each.
+    pub(crate) w: [Arc<[f32]>; 3],
+    /// Face coordinate `s` of each column's centre.
+    pub(crate) s: Vec<f32>,
 }
 
 /// `A(x, y) = atan2(x y, sqrt(x^2 + y^2 + 1))`.
@@ -218,7 +233,25 @@ impl CubeLayout {
                 inv_len[j * f + i] = 1.0 / (s * s + t * t + 1.0).sqrt();
             }
         }
+        let table = |g: fn(f64, f64) -> f64| -> Arc<[f32]> {
+            let t = omega.iter().zip(inv_len.iter());
+            t.map(|(&w, &l)| g(w, l) as f32).collect()
+        };
+        let lanes = FaceLanes {
+            w: [
+                table(|w, _| w),
+                table(|w, l| w * l),
+                table(|w, l| w * l * l),
+            ],
+            s: centers.iter().map(|&c| c as f32).collect(),
+        };
+        let row_omega = omega
+            .chunks_exact(f.max(1))
+            .map(|r| r.iter().sum())
+            .collect();
         Self {
+            lanes,
+            row_omega,
             inv_len: inv_len.into(),
             arr,
             f,
@@ -263,7 +296,59 @@ impl CubeLayout {
     }
 }
 
+/// One face's part of an image row, for the f32-lane projection: where it
+/// starts, its row in the face's own pixel frame and the face's frame.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FaceRow {
+    /// First pixel column of the face in the image row.
+    pub x0: usize,
+    /// Row within the face image as stored (top row 0).
+    pub jj: usize,
+    /// `d = l E (s', t', 1)` for the stored pixel's face coordinates
+    /// `s' = centers[k]`, `t' = centers[jj]` (a signed permutation: the
+    /// face's table above, negated in s and t for a face stored rotated).
+    pub e: [[f64; 3]; 3],
+}
+
 impl CubeLayout {
+    /// The faces crossed by image row `y`, left to right.
+    pub(crate) fn face_rows(&self, y: usize) -> impl Iterator<Item = FaceRow> + '_ {
+        let (gc, _) = self.arr.grid();
+        let cy = y / self.f;
+        (0..gc).filter_map(move |cx| {
+            let (face, rot) = self.cells[cy * gc + cx]?;
+            let sign = if rot { -1.0 } else { 1.0 };
+            let c = face.dir(0.0, 0.0);
+            let a = face.dir(sign, 0.0);
+            let b = face.dir(0.0, sign);
+            let mut e = [[0.0; 3]; 3];
+            for m in 0..3 {
+                e[m] = [a[m] - c[m], b[m] - c[m], c[m]];
+            }
+            Some(FaceRow {
+                x0: cx * self.f,
+                jj: y % self.f,
+                e,
+            })
+        })
+    }
+
+    /// Row `jj` of the f32 tables and of their f64 sources (`dOmega`,
+    /// `1 / |(s, t, 1)|`, the centres `s`), the centre `t` of the row, and
+    /// the row's total solid angle.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn lanes_row(&self, jj: usize) -> ([&[f32]; 3], &[f32], [&[f64]; 3], f64, f64) {
+        let r = jj * self.f..(jj + 1) * self.f;
+        let w = &self.lanes.w;
+        (
+            [&w[0][r.clone()], &w[1][r.clone()], &w[2][r.clone()]],
+            &self.lanes.s,
+            [&self.omega[r.clone()], &self.inv_len[r], &self.centers],
+            self.centers[jj],
+            self.row_omega[jj],
+        )
+    }
+
     /// Calls `f(x, unit direction, solid angle)` for the face texels of row
     /// `y`; generic so the projection's loop is monomorphic.
     #[inline]

@@ -36,6 +36,32 @@ pub struct LatLong {
     /// Exact column integrals of phi, structure of arrays: cos, sin,
     /// cos^2, sin cos (the integral of 1 is `2 pi / W` for every column).
     col_int: ColumnIntegrals,
+    /// The same in f32, repeated per channel, for the f32-lane kernel.
+    lanes: ColumnLanes,
+}
+
+/// Column tables of a latlong row in f32, each value repeated for the three
+/// channels (`3 W` floats): the integrals over each column of `cos phi`,
+/// `sin phi`, `cos^2 phi`, `sin phi cos phi`.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ColumnLanes {
+    /// `[cos, sin, cos^2, sin cos]`, `3 W` floats each.
+    pub(crate) t: [Vec<f32>; 4],
+}
+
+impl ColumnLanes {
+    /// The f32 tables of the exact f64 column integrals.
+    pub(crate) fn new(cols: &[&[f64]; 4]) -> Self {
+        let expand = |c: &[f64]| c.iter().flat_map(|&v| [v as f32; 3]).collect();
+        Self {
+            t: [
+                expand(cols[0]),
+                expand(cols[1]),
+                expand(cols[2]),
+                expand(cols[3]),
+            ],
+        }
+    }
 }
 
 /// Exact integrals over each latlong column `[a, b]` of the azimuthal
@@ -133,6 +159,7 @@ impl LatLong {
                 .push(0.5 * (b - a) + 0.25 * ((2.0 * b).sin() - (2.0 * a).sin()));
             col_int.sincos.push(0.5 * (sb * sb - sa * sa));
         }
+        let lanes = ColumnLanes::new(&[&col_int.cos, &col_int.sin, &col_int.cos2, &col_int.sincos]);
         Self {
             w,
             h,
@@ -140,6 +167,7 @@ impl LatLong {
             rows,
             row_int,
             col_int,
+            lanes,
         }
     }
 
@@ -153,6 +181,12 @@ impl LatLong {
     #[inline]
     pub fn column_integrals(&self) -> &ColumnIntegrals {
         &self.col_int
+    }
+
+    /// The column integrals in f32 lanes (the projection's kernel).
+    #[inline]
+    pub(crate) fn column_lanes(&self) -> &ColumnLanes {
+        &self.lanes
     }
 
     /// `(sin phi, cos phi)` of column x.

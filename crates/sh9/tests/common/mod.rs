@@ -76,3 +76,56 @@ pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// The core's Fibonacci sphere (one definition for every test).
 #[allow(unused_imports)]
 pub use sh9::quadrature::fibonacci_sphere as fibonacci;
+
+/// The proven worst-case difference between the f32-lane projection
+/// (`sh9::projection::project_detailed` on latlong and cube maps) and the
+/// all-f64 one (`project_f64`), per coefficient and channel, derived here
+/// from the block size and the f32 and f64 unit roundoffs (the derivation:
+/// `sh9::projection::lanes`'s module documentation):
+///
+/// - f32: every term is the exact pixel times at most three factors
+///   rounded to f32, in at most three multiplications (6 roundings), and a
+///   lane adds at most `n = TERMS_PER_LANE` terms (`n - 1` roundings), so a
+///   block sum is within `g32(n + 5) sum |term|` (Higham, lemma 3.1 and
+///   eq. 4.4; `g(k) = k u / (1 - k u)`, `u = 2^-24`);
+/// - f64: each term passes through fewer than `W + H + 64` f64 roundings
+///   on either path (the row's lanes and blocks, the closed forms, the row
+///   blocks and their merge), so each path is within `g64(W + H + 64)` of
+///   the exact sum of its terms, twice that between the two;
+/// - every coefficient is a sum of terms whose weights are at most
+///   `C_lm dOmega` in magnitude, `C = (k00, k1, k1, k1, k2m, k2m, 4 k20,
+///   k2m, 2 k22)` (the latlong closed forms: `|3 pss scc - p1 s1| <=
+///   4 p1 dphi`, `|pss (s1 - scc) - pcc s1| <= 2 p1 dphi`; a cube face's
+///   moments: `|u_p|, |u_p u_q| <= 1`), so with `F = sum |L| dOmega` the
+///   bound is `(g32(n + 5) + 2 g64(W + H + 64)) C_lm F`;
+/// - underflow: an f32 product below 2^-126 is off by at most 2^-150
+///   absolute (additions of such values are exact), at most three per
+///   term, and the f64 factors a block sum is multiplied by afterwards are
+///   at most 2 (a row's polar integrals, a face's `t'`, 0 and ±1), which
+///   adds `6 * 2^-150 C_lm` per texel (`N` texels).
+pub fn lanes_bound(l: &EnvLayout, data: &[f32]) -> [[f64; 3]; 9] {
+    use sh9::projection::lanes::{TERMS_PER_LANE, TERM_ROUNDINGS};
+    let g = |k: f64, u: f64| k * u / (1.0 - k * u);
+    let k32 = (TERMS_PER_LANE + TERM_ROUNDINGS - 1) as f64;
+    let k64 = (l.width() + l.height() + 64) as f64;
+    let gamma = g(k32, 0.5 * f32::EPSILON as f64) + 2.0 * g(k64, 0.5 * f64::EPSILON);
+    let c = bound_factors();
+    let mut flux = [0.0f64; 3];
+    for y in 0..l.height() {
+        for x in 0..l.width() {
+            let w = l.texel_solid_angle(x, y);
+            for ch in 0..3 {
+                flux[ch] += (data[3 * (y * l.width() + x) + ch] as f64).abs() * w;
+            }
+        }
+    }
+    let tiny = 6.0 * 2f64.powi(-150) * (l.width() * l.height()) as f64;
+    std::array::from_fn(|i| std::array::from_fn(|ch| c[i] * (gamma * flux[ch] + tiny)))
+}
+
+/// `C_lm` of [`lanes_bound`], from the basis constants.
+pub fn bound_factors() -> [f64; 9] {
+    use sh9::basis::{k00, k1, k20, k22, k2_mixed};
+    let (a, b, m) = (k00(), k1(), k2_mixed());
+    [a, b, b, b, m, m, 4.0 * k20(), m, 2.0 * k22()]
+}

@@ -1,0 +1,287 @@
+//! The f32-lane kernels of the latlong and cube projections: fixed blocks
+//! of texels summed in f32 lanes, each block's lane sums merged in f64 in a
+//! fixed order.
+//!
+//! ## Structure (the same on every CPU and thread count)
+//! A row is cut into blocks of [`BLOCK_TEXELS`] texels (the last one may
+//! be shorter). Inside a block, texels go in steps of [`LANE_TEXELS`]:
+//! lane `i` of every sum takes texel `8 s + i` of step `s`, so each f32
+//! lane adds at most [`TERMS_PER_LANE`] terms. The block's lane sums are
+//! converted to f64 (exact) and added to the row's f64 lane sums; the lanes
+//! are folded in lane order at the end of the row; the fewer than eight
+//! texels left after the last whole step are added in f64. No fused
+//! multiply-add is used (Rust never contracts `a * b + c`), so the code
+//! compiled for AVX2 and the baseline SSE2 code give the same bits.
+//!
+//! ## Error bound (proved in `tests/lanes_bound.rs`)
+//! With `u = 2^-24` (f32 unit roundoff) and `g(k) = k u / (1 - k u)`:
+//! every f32 term is a product of the pixel (exact) and at most three
+//! factors rounded to f32 (a table value, and the column coordinate `s`
+//! twice on a cube), in at most three f32 multiplications: at most 6
+//! roundings; a lane adds its at most `n = TERMS_PER_LANE` terms with
+//! `n - 1` roundings. So (Higham, *Accuracy and Stability of Numerical
+//! Algorithms*, 2nd ed., lemma 3.1 and eq. 4.4) every block sum `S` of the
+//! terms `x_t` satisfies `|S - sum x_t| <= g(n + 5) sum |x_t|`. Carried
+//! through the closed forms of [`super::latlong_row`] and the cube's
+//! moments (each coefficient is a combination of block sums whose weights
+//! are bounded by the texel solid angles times the basis factors):
+//!
+//! `|L_lm(f32 lanes) - L_lm(exact)| <= g(n + 5) C_lm F`, with
+//! `F = sum |L| dOmega` over the map (per channel) and
+//! `C_lm` = [`BOUND_FACTORS`] (`k00, k1, k1, k1, k2m, k2m, 4 k20, k2m,
+//! 2 k22`: the largest weight of each coefficient's block sums, the 4 and 2
+//! from the `3 z^2 - 1` and `x^2 - y^2` closed forms), plus the f64
+//! rounding of the merges, which is below `1e-13 C_lm F` for any map under
+//! 2^30 texels. With `n = 16`: `g(21) = 1.25e-6`. An f32 product below
+//! the normal range (2^-126) adds at most 2^-150 absolute, so inputs that
+//! small add `6 * 2^-150 C_lm` per texel to the bound.
+//!
+//! ## No overflow
+//! Every f32 term is at most `|L| dOmega` (the tables are `dOmega` times
+//! factors of at most 1), and a lane sums one texel of every step of a
+//! block: `W / 8` texels of a latlong row (at most 16), each of at most
+//! `(2 pi / W)(pi / H)` sr, or `f / 8` of a face row, each of at most
+//! `(2 / f)^2` sr (the texel's area at distance at least 1). Either way
+//! the lane's texels span under 1 sr, so for finite inputs no f32 lane sum
+//! reaches `f32::MAX`: the f32 path never overflows where f64 does not.
+
+use crate::basis::{self, N_COEFFS};
+use crate::layout::latlong::ColumnLanes;
+
+/// Texels per f32 lane step (eight f32 lanes per channel: one AVX2 register).
+pub const LANE_TEXELS: usize = 8;
+/// Texels per f32 block, after which the lane sums go to f64.
+pub const BLOCK_TEXELS: usize = 128;
+/// Terms each f32 lane adds before its sum is merged in f64.
+pub const TERMS_PER_LANE: usize = BLOCK_TEXELS / LANE_TEXELS;
+/// Roundings a term carries besides the lane's additions (see the module
+/// documentation): the bound is `g(TERMS_PER_LANE + TERM_ROUNDINGS - 1)`.
+pub const TERM_ROUNDINGS: usize = 6;
+
+/// `C_lm` of the error bound, in storage order (module documentation).
+pub fn bound_factors() -> [f64; N_COEFFS] {
+    let k = basis::consts();
+    [
+        k.k00,
+        k.k1,
+        k.k1,
+        k.k1,
+        k.k2m,
+        k.k2m,
+        4.0 * k.k20,
+        k.k2m,
+        2.0 * k.k22,
+    ]
+}
+
+/// Floats of one latlong step: eight texels of three channels.
+const STEP_FLOATS: usize = 3 * LANE_TEXELS;
+
+/// One latlong block (`v`: whole steps of interleaved RGB, `t`: the column
+/// tables over the same floats): the sums of `v`, `v cos`, `v sin`,
+/// `v cos^2`, `v sin cos`, lane by lane.
+#[inline(always)]
+fn latlong_block(v: &[f32], t: [&[f32]; 4]) -> [[f32; STEP_FLOATS]; 5] {
+    let mut a = [[0.0f32; STEP_FLOATS]; 5];
+    let steps = v
+        .chunks_exact(STEP_FLOATS)
+        .zip(t[0].chunks_exact(STEP_FLOATS))
+        .zip(t[1].chunks_exact(STEP_FLOATS))
+        .zip(t[2].chunks_exact(STEP_FLOATS))
+        .zip(t[3].chunks_exact(STEP_FLOATS));
+    for ((((p, c), sn), cc), sc) in steps {
+        for i in 0..STEP_FLOATS {
+            a[0][i] += p[i];
+            a[1][i] += p[i] * c[i];
+            a[2][i] += p[i] * sn[i];
+            a[3][i] += p[i] * cc[i];
+            a[4][i] += p[i] * sc[i];
+        }
+    }
+    a
+}
+
+/// The sums over one latlong row of `L` times 1 and the four column tables
+/// (`s[k][channel]`, not yet scaled by the column width): f32 blocks, f64
+/// merge, the last texels in f64 from `exact` (the f64 column integrals).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl+avx2", "x86_64+avx2"))]
+pub(crate) fn latlong_sums(row: &[f32], t: &ColumnLanes, exact: [&[f64]; 4]) -> [[f64; 3]; 5] {
+    let n = t.t[0].len();
+    let row = &row[..n];
+    let tt = [&t.t[0][..n], &t.t[1][..n], &t.t[2][..n], &t.t[3][..n]];
+    let mut wide = [[0.0f64; STEP_FLOATS]; 5];
+    let whole = n / STEP_FLOATS * STEP_FLOATS;
+    let mut b0 = 0;
+    while b0 < whole {
+        let b1 = (b0 + 3 * BLOCK_TEXELS).min(whole);
+        let part = latlong_block(
+            &row[b0..b1],
+            [
+                &tt[0][b0..b1],
+                &tt[1][b0..b1],
+                &tt[2][b0..b1],
+                &tt[3][b0..b1],
+            ],
+        );
+        for (w, p) in wide.iter_mut().zip(part.iter()) {
+            for i in 0..STEP_FLOATS {
+                w[i] += p[i] as f64;
+            }
+        }
+        b0 = b1;
+    }
+    let mut out = [[0.0f64; 3]; 5];
+    for (o, w) in out.iter_mut().zip(wide.iter()) {
+        for i in 0..STEP_FLOATS {
+            o[i % 3] += w[i];
+        }
+    }
+    for j in whole..n {
+        let (x, ch) = (j / 3, j % 3);
+        let v = row[j] as f64;
+        out[0][ch] += v;
+        for k in 0..4 {
+            out[k + 1][ch] += v * exact[k][x];
+        }
+    }
+    out
+}
+
+/// The six sums of a face row, per channel: `sum L w0`, `sum L w1`,
+/// `sum L w1 s`, `sum L w2`, `sum L w2 s`, `sum L w2 s^2`.
+pub(crate) type FaceSums = [[f64; 3]; 6];
+
+type Lane = [f32; LANE_TEXELS];
+
+#[inline(always)]
+fn mul(a: &Lane, b: &Lane) -> Lane {
+    std::array::from_fn(|i| a[i] * b[i])
+}
+
+#[inline(always)]
+fn add_to(acc: &mut Lane, x: &Lane) {
+    for i in 0..LANE_TEXELS {
+        acc[i] += x[i];
+    }
+}
+
+/// Texels of a face row split into channel planes at a time: one tight
+/// loop over 6 KB of pixels, so the reads of the next cache lines overlap
+/// (a face row is a short run of memory the prefetchers barely learn).
+const PLANE_TEXELS: usize = 4 * BLOCK_TEXELS;
+
+/// Splits up to [`PLANE_TEXELS`] interleaved RGB texels into one plane per
+/// channel.
+#[inline(always)]
+fn split_planes(px: &[f32], plane: &mut [[f32; PLANE_TEXELS]; 3]) {
+    let [pr, pg, pb] = plane;
+    for (((r, g), b), p) in pr
+        .iter_mut()
+        .zip(pg.iter_mut())
+        .zip(pb.iter_mut())
+        .zip(px.chunks_exact(3))
+    {
+        *r = p[0];
+        *g = p[1];
+        *b = p[2];
+    }
+}
+
+/// One cube block (`plane`: its texels, one slice per channel, a multiple
+/// of [`LANE_TEXELS`] long, at most [`BLOCK_TEXELS`]), lane by lane:
+/// `a[channel][sum][lane]`, each channel in its own pass (six accumulators
+/// of eight lanes).
+#[inline(always)]
+fn face_block(plane: [&[f32]; 3], w: [&[f32]; 3], s: &[f32]) -> [[Lane; 6]; 3] {
+    let mut out = [[[0.0f32; LANE_TEXELS]; 6]; 3];
+    for (o, pl) in out.iter_mut().zip(plane.iter()) {
+        let mut a = [[0.0f32; LANE_TEXELS]; 6];
+        let steps = pl
+            .chunks_exact(LANE_TEXELS)
+            .zip(w[0].chunks_exact(LANE_TEXELS))
+            .zip(w[1].chunks_exact(LANE_TEXELS))
+            .zip(w[2].chunks_exact(LANE_TEXELS))
+            .zip(s.chunks_exact(LANE_TEXELS));
+        for ((((v, w0), w1), w2), ss) in steps {
+            let v: &Lane = v.try_into().unwrap();
+            let (w0, w1, w2): (&Lane, &Lane, &Lane) = (
+                w0.try_into().unwrap(),
+                w1.try_into().unwrap(),
+                w2.try_into().unwrap(),
+            );
+            let ss: &Lane = ss.try_into().unwrap();
+            let x1 = mul(v, w1);
+            let x2 = mul(v, w2);
+            let x2s = mul(&x2, ss);
+            add_to(&mut a[0], &mul(v, w0));
+            add_to(&mut a[1], &x1);
+            add_to(&mut a[2], &mul(&x1, ss));
+            add_to(&mut a[3], &x2);
+            add_to(&mut a[4], &x2s);
+            add_to(&mut a[5], &mul(&x2s, ss));
+        }
+        *o = a;
+    }
+    out
+}
+
+/// The [`FaceSums`] of one face row: `px` its `3 f` floats, `w` the three
+/// f32 tables' row, `s` the column coordinates, `exact` the f64 sources of
+/// the tables' row (`dOmega`, `l`, `s`) for the last texels.
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl+avx2", "x86_64+avx2"))]
+pub(crate) fn face_sums(px: &[f32], w: [&[f32]; 3], s: &[f32], exact: [&[f64]; 3]) -> FaceSums {
+    let f = s.len();
+    let px = &px[..3 * f];
+    let w = [&w[0][..f], &w[1][..f], &w[2][..f]];
+    let whole = f / LANE_TEXELS * LANE_TEXELS;
+    let mut wide = [[[0.0f64; LANE_TEXELS]; 6]; 3];
+    let mut plane = [[0.0f32; PLANE_TEXELS]; 3];
+    let mut p0 = 0;
+    while p0 < whole {
+        let p1 = (p0 + PLANE_TEXELS).min(whole);
+        split_planes(&px[3 * p0..3 * p1], &mut plane);
+        let mut b0 = p0;
+        while b0 < p1 {
+            let b1 = (b0 + BLOCK_TEXELS).min(p1);
+            let (q0, q1) = (b0 - p0, b1 - p0);
+            let part = face_block(
+                [&plane[0][q0..q1], &plane[1][q0..q1], &plane[2][q0..q1]],
+                [&w[0][b0..b1], &w[1][b0..b1], &w[2][b0..b1]],
+                &s[b0..b1],
+            );
+            for (wc, pc) in wide.iter_mut().zip(part.iter()) {
+                for (wk, pk) in wc.iter_mut().zip(pc.iter()) {
+                    for i in 0..LANE_TEXELS {
+                        wk[i] += pk[i] as f64;
+                    }
+                }
+            }
+            b0 = b1;
+        }
+        p0 = p1;
+    }
+    let mut out: FaceSums = [[0.0; 3]; 6];
+    for (ch, wc) in wide.iter().enumerate() {
+        for (k, wk) in wc.iter().enumerate() {
+            for &x in wk {
+                out[k][ch] += x;
+            }
+        }
+    }
+    let [omega, len, cs] = exact;
+    for i in whole..f {
+        let (w0, w1) = (omega[i], omega[i] * len[i]);
+        let (w2, es) = (w1 * len[i], cs[i]);
+        for ch in 0..3 {
+            let v = px[3 * i + ch] as f64;
+            let (x1, x2) = (v * w1, v * w2);
+            out[0][ch] += v * w0;
+            out[1][ch] += x1;
+            out[2][ch] += x1 * es;
+            out[3][ch] += x2;
+            out[4][ch] += x2 * es;
+            out[5][ch] += x2 * es * es;
+        }
+    }
+    out
+}
