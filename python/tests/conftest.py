@@ -6,6 +6,7 @@ it with cargo and sets it). Tests that need it fail, not skip, without it.
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
 from typing import List
@@ -15,6 +16,21 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 PROBES = (REPO / ".." / "shared" / "probes").resolve()
+
+# The f32-lane projection of latlong and cube maps (README, "Precision of the
+# sums"): each coefficient is within G21 * C_LM * F of the exact sum, with
+# F = sum |L| dOmega per channel, G21 = g(21) = 21 u / (1 - 21 u) for f32's
+# u = 2^-24, and C_LM = k00, k1 (x3), k2m, k2m, 4 k20, k2m, 2 k22.
+G21 = 21 * 2.0**-24 / (1 - 21 * 2.0**-24)
+K00 = 0.5 / math.sqrt(math.pi)
+_K1, _K2M = math.sqrt(3 / (4 * math.pi)), math.sqrt(15 / (4 * math.pi))
+C_LM = np.array([K00, _K1, _K1, _K1, _K2M, _K2M, 4 * math.sqrt(5 / (16 * math.pi)), _K2M, 2 * math.sqrt(15 / (16 * math.pi))])
+
+
+def lanes_bound(l00: np.ndarray) -> np.ndarray:
+    """The (9, 3) bound for a map with no negative texel, whose F is
+    L00 / k00 exactly (`l00`: the exact L00 per channel)."""
+    return G21 * C_LM[:, None] * (np.asarray(l00) / K00)[None, :]
 
 
 def probe_inputs() -> List[Path]:

@@ -18,9 +18,11 @@ import numpy as np
 import pytest
 
 import sh9
+from conftest import C_LM, G21, lanes_bound
 
 K1 = math.sqrt(3 / (4 * math.pi))
 L1_UNIT = math.sqrt(4 * math.pi / 3)  # projection of d.a onto Y1 along a
+A_L = np.array([math.pi] + [2 * math.pi / 3] * 3 + [math.pi / 4] * 5)
 
 
 def latlong_dirs(h: int) -> np.ndarray:
@@ -52,22 +54,31 @@ def test_constant_environment(layout: str) -> None:
     c = np.array([0.5, 1.0, 2.0], np.float32)
     img = np.broadcast_to(c, (h, w, 3)).copy()
     coeffs = sh9.project(img, layout=layout)
+    c64 = c.astype(np.float64)
+    # Latlong and cube maps are summed in f32 lanes: each value may also be
+    # off by their proven bound (F = 4 pi c here); disc layouts are f64.
+    lanes = layout not in ("angular", "mirrorball")
+    bound = G21 * C_LM[:, None] * (4 * math.pi * c64)[None, :] if lanes else np.zeros((9, 3))
     # The texel solid angles are exact and sum to 4 pi (to rounding), so
     # L00 = c sqrt(4 pi) to 1e-10.
-    c64 = c.astype(np.float64)
-    np.testing.assert_allclose(coeffs[0], c64 * math.sqrt(4 * math.pi), rtol=1e-10)
+    want = c64 * math.sqrt(4 * math.pi)
+    assert np.all(np.abs(coeffs[0] - want) <= 1e-10 * want + bound[0])
     # Terms odd in x or y (L1-1, L11, L2-2, L2-1, L21) and L22 vanish by the
     # mirror symmetries every layout has, to rounding (1e-12 of L00).
     odd = [1, 3, 4, 5, 7, 8]
-    assert np.abs(coeffs[odd]).max() < 1e-12 * coeffs[0].max()
+    assert np.all(np.abs(coeffs[odd]) <= 1e-12 * coeffs[0].max() + bound[odd])
     # L10 and L20 (z and 3z^2 - 1) vanish by symmetry in latlong and cube
     # layouts; a disc (angular, mirror ball) has no front/back symmetry, and
     # its texel-centre directions integrate z to O(1/n): measured 9e-4 of
     # L00 at n = 48 (3e-5 at 256).
     ztol = 2e-3 if layout in ("angular", "mirrorball") else 1e-12
-    assert np.abs(coeffs[[2, 6]]).max() < ztol * coeffs[0].max()
+    assert np.all(np.abs(coeffs[[2, 6]]) <= ztol * coeffs[0].max() + bound[[2, 6]])
     e = sh9.irradiance(coeffs, fib_normals())
-    np.testing.assert_allclose(e, np.broadcast_to(math.pi * c64, e.shape), rtol=max(ztol, 1e-12))
+    # E = sum A_l L_lm Y_lm(n) with |Y_lm| <= C_lm: the lanes move it by at
+    # most sum A_l C_lm bound_lm.
+    e_bound = (A_L[:, None] * C_LM[:, None] * bound).sum(axis=0)
+    want_e = np.broadcast_to(math.pi * c64, e.shape)
+    assert np.all(np.abs(e - want_e) <= max(ztol, 1e-12) * want_e + e_bound)
 
 
 @pytest.mark.parametrize("axis,row", [(0, 3), (1, 1), (2, 2)])  # x -> L11, y -> L1-1, z -> L10
@@ -198,13 +209,20 @@ def test_rotation_closed_form() -> None:
 def test_rotation_matches_rotated_latlong(probes: List[Path]) -> None:
     # Yaw by 90 degrees of a latlong is a shift by a quarter of its columns;
     # the texel footprints map onto each other, so projecting the shifted map
-    # gives the rotated coefficients to rounding (1e-12 of the largest).
+    # gives the rotated coefficients to rounding (1e-12 of the largest), plus
+    # the f32 lanes' bound on each projection (their blocks do not move with
+    # the columns): `bound` on `want`, and on `got` the rotated bound, at
+    # most the 2-norm of the bounds of its band (a rotation is orthogonal
+    # within each band). F = L00 / k00 for a map with no negative texel.
     path = next(p for p in probes if p.name == "royal_esplanade_1k.hdr")
     img = sh9.load(path)
+    assert np.all(img >= 0)
     shifted = np.roll(img, img.shape[1] // 4, axis=1)
     want = sh9.project(shifted)
     got = sh9.rotate(sh9.project(img), sh9.rotation_matrix(yaw=90))
-    np.testing.assert_allclose(got, want, rtol=0, atol=1e-12 * np.abs(want).max())
+    bound = lanes_bound(want[0])
+    rotated = np.concatenate([np.broadcast_to(np.linalg.norm(bound[b], axis=0), bound[b].shape) for b in (slice(0, 1), slice(1, 4), slice(4, 9))])
+    assert np.all(np.abs(got - want) <= 1e-12 * np.abs(want).max() + bound + rotated)
 
 
 def test_frames(probes: List[Path]) -> None:

@@ -221,11 +221,13 @@ fn faces_folder_inside_a_jsonl_folder_is_one_cube_map_line() {
     assert_eq!(lines.len(), 1, "{}", r.stdout);
     assert_eq!(field(&lines[0], "layout"), "faces");
     assert_eq!(field(&lines[0], "input"), "batch/cube");
-    // A constant sky of 1: L00 = sqrt(4 pi) (exact solid angles; 1e-9
-    // covers the f64 sum of 384 texel weights).
+    // A constant sky of 1: L00 = sqrt(4 pi) (exact solid angles), to the
+    // f32-lane projection's proven bound g(21) k00 F = 1.25e-6 * 0.2821 *
+    // 4 pi = 4.4e-6 (README, "Precision of the sums"; the solid angles are
+    // rounded to f32 there, measured 3.4e-8).
     let l00 = lines[0]["coefficients"][0][0].as_f64().unwrap();
     assert!(
-        (l00 - (4.0 * std::f64::consts::PI).sqrt()).abs() < 1e-9,
+        (l00 - (4.0 * std::f64::consts::PI).sqrt()).abs() < 4.5e-6,
         "{l00}"
     );
 }

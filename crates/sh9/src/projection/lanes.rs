@@ -13,7 +13,7 @@
 //! multiply-add is used (Rust never contracts `a * b + c`), so the code
 //! compiled for AVX2 and the baseline SSE2 code give the same bits.
 //!
-//! ## Error bound (proved in `tests/lanes_bound.rs`)
+//! ## Error bound (checked in `tests/lanes_bound.rs`)
 //! With `u = 2^-24` (f32 unit roundoff) and `g(k) = k u / (1 - k u)`:
 //! every f32 term is a product of the pixel (exact) and at most three
 //! factors rounded to f32 (a table value, and the column coordinate `s`
@@ -22,17 +22,18 @@
 //! `n - 1` roundings. So (Higham, *Accuracy and Stability of Numerical
 //! Algorithms*, 2nd ed., lemma 3.1 and eq. 4.4) every block sum `S` of the
 //! terms `x_t` satisfies `|S - sum x_t| <= g(n + 5) sum |x_t|`. Carried
-//! through the closed forms of [`super::latlong_row`] and the cube's
+//! through the closed forms of `latlong_row` and the cube's
 //! moments (each coefficient is a combination of block sums whose weights
 //! are bounded by the texel solid angles times the basis factors):
 //!
 //! `|L_lm(f32 lanes) - L_lm(exact)| <= g(n + 5) C_lm F`, with
 //! `F = sum |L| dOmega` over the map (per channel) and
-//! `C_lm` = [`BOUND_FACTORS`] (`k00, k1, k1, k1, k2m, k2m, 4 k20, k2m,
+//! `C_lm` = [`bound_factors`] (`k00, k1, k1, k1, k2m, k2m, 4 k20, k2m,
 //! 2 k22`: the largest weight of each coefficient's block sums, the 4 and 2
 //! from the `3 z^2 - 1` and `x^2 - y^2` closed forms), plus the f64
-//! rounding of the merges, which is below `1e-13 C_lm F` for any map under
-//! 2^30 texels. With `n = 16`: `g(21) = 1.25e-6`. An f32 product below
+//! rounding of the merges and closed forms, below `g64(W + H + 64) C_lm F`
+//! (fewer than `W + H + 64` f64 roundings per term: 8e-12 for a 65536-wide
+//! map). With `n = 16`: `g(21) = 1.25e-6`. An f32 product below
 //! the normal range (2^-126) adds at most 2^-150 absolute, so inputs that
 //! small add `6 * 2^-150 C_lm` per texel to the bound.
 //!
