@@ -28,6 +28,12 @@ for _ in $(seq "$RUNS"); do
     time_cmd brute_lat "$SH9" irradiance "$LAT" --method brute --size 16 -o "$WORK/b2.exr"
 done
 AFTER=$(load_avg)
+# In process: the angular layout's table build and the projection alone
+# (sh9 bench, medians of 5, 1 and 2 threads; it also times other layouts).
+INPROC=$("$SH9" bench --threads 1,2 --repeats 5)
+HEAD=$(grep -E '^\| map' <<<"$INPROC" || true)
+ROWS=$(grep -E '^\| angular' <<<"$INPROC" || true)
+[ -n "${SH9_BASE:-}" ] && INBASE=$("$SH9_BASE" bench --threads 1,2 --repeats 5 | grep -E '^\| angular' | sed 's/^| angular/| baseline angular/' || true)
 cat <<MD
 ### Disc layouts against latlong (issue 12 item 2)
 
@@ -43,4 +49,12 @@ layout); latlong: \`stpeters_latlong_1500x750.hdr\` box-resampled to
 $( [ -n "${SH9_BASE:-}" ] && echo "| \`sh9 coeffs\`, baseline binary \`$SH9_BASE\` | $(stats base_ang) | $(stats base_ball) | | new / baseline: angular $(ratio coeffs_ang base_ang); ball $(ratio coeffs_ball base_ball) |" )
 | \`sh9 irradiance -o irr.exr\` (from the nine) | $(stats irr_ang) | $(stats irr_ball) | $(stats irr_lat) | angular $(ratio irr_ang irr_lat); ball $(ratio irr_ball irr_lat) |
 | \`sh9 irradiance --method brute --size 16\` | $(stats brute_ang) | $(stats brute_ball) | $(stats brute_lat) | angular $(ratio brute_ang brute_lat); ball $(ratio brute_ball brute_lat) |
+
+In process (\`sh9 bench\`, synthetic 1000x1000 angular map, medians of 5;
+"layout build" is the solid-angle and direction tables):
+
+$HEAD
+|---|---|---|---|---|---|---|
+$ROWS
+${INBASE:-}
 MD

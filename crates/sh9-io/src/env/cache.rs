@@ -1,6 +1,6 @@
 //! Layouts by (kind, width, height), built once per process: a batch of
 //! thousands of same-size maps pays for the disc layouts' exact solid angles
-//! (about a second for a 1000x1000 angular probe on 2 cores) only once.
+//! (8-12 ms for a 1000x1000 angular probe on 2 loaded cores) only once.
 //! Clones share the tables. Used by every front end (the CLI, Python's
 //! single and batch calls, the viewer).
 

@@ -44,7 +44,7 @@
 //! map `M6 < 2e4` and `M24 < 1e4`, so a texel of a 1000 x 1000 probe errs by
 //! less than `1e-24 (M6 / 630 + M24 / 90) < 2e-22` sr (its solid angle is
 //! 5e-8 sr or more). The rule is used when `n^2` times the bound is under
-//! [`SUM_BOUND`] (n >= 150 or so), so the total is within that of the exact
+//! [`SUM_BOUND`] (n >= 140), so the total is within that of the exact
 //! sum; smaller maps keep the edge integrals of [`super::disc_tables`]. The
 //! mirror ball's density is the constant 4, so its inside texels are
 //! `4 (2 / n)^2` exactly at every size. Texels the rim cuts always take the
@@ -182,7 +182,7 @@ mod tests {
 
     /// The majorants are what the module notes say, and the rule's bound
     /// decides the sizes as stated: a 1000 x 1000 probe's texels err by
-    /// under 2e-22 sr; 128 px is left to the edge integrals, 256 px is not.
+    /// under 2e-22 sr; 139 px is left to the edge integrals, 140 px is not.
     #[test]
     fn bound_is_small_where_the_rule_is_used() {
         let k = Kernel::new(RadialMap::Angular);
@@ -191,8 +191,8 @@ mod tests {
         assert!(m6 > 1e3 && m6 < 2e4, "M6 {m6}");
         assert!(m24 > 1e2 && m24 < 1e4, "M24 {m24}");
         assert!(bound(&b, 1e-3) < 2e-22, "{}", bound(&b, 1e-3));
-        assert!(CellRule::new(128, &k).is_none());
-        assert!(CellRule::new(256, &k).is_some());
+        assert!(CellRule::new(139, &k).is_none());
+        assert!(CellRule::new(140, &k).is_some());
         let ball = Kernel::new(RadialMap::MirrorBall);
         assert!(matches!(
             CellRule::new(2, &ball),

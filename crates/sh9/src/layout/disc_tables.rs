@@ -42,7 +42,7 @@
 //! checks every texel against the previous 4-node table).
 //!
 //! ## Inside texels
-//! Where its proven bound allows (n >= 150 or so: the bound over all `n^2`
+//! Where its proven bound allows (n >= 140: the bound over all `n^2`
 //! texels under 1e-11 sr), the texels the rim does not cut take the
 //! corrected midpoint rule of [`super::disc_cells`] instead (two power
 //! series per texel; the mirror ball's are `16 / n^2` exactly), and only the
