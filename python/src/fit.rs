@@ -71,8 +71,10 @@ fn options(
 /// their frame; or ``None`` for a sphere image: ``circle=(x, y, r)`` in
 /// pixels (default: the circle of ``mask`` or of the non-black pixels),
 /// ``fov`` in degrees for a perspective camera (default orthographic),
-/// ``rim`` pixels left out along the outline; the frame is then the
-/// camera's (x right, y up, +z towards the camera). ``mask``: ``(H, W)``,
+/// ``rim`` pixels left out along the outline; the frame is then the probe
+/// frame as ``sh9 render``'s default camera sees it (x right, y up in the
+/// image, +z the direction the camera looks: the visible side faces -z, as
+/// in ``render_sphere``). ``mask``: ``(H, W)``,
 /// non-zero = use. ``albedo``: a number or ``(R, G, B)`` in (0, 1]; ``None``
 /// fits the lighting of a white surface. ``robust``: the Huber threshold
 /// ``k`` (``True`` = 1.345) for highlights and occluders. ``regularize``:

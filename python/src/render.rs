@@ -26,11 +26,12 @@ fn albedo_of(py: Python<'_>, a: Option<&Bound<'_, PyAny>>) -> PyResult<[f64; 3]>
 
 /// A Lambertian sphere lit by ``coeffs``, seen orthographically.
 ///
-/// The camera is on the +z side of the sphere looking down -z (x right, y
-/// up in the image; the view sh9's renderer uses at yaw 0), so the centre
-/// pixel shows the normal +z. Pixel ``(i, j)`` (row ``i`` from the top)
-/// has ``u = (2 (j + 0.5) / size) - 1``, ``v = 1 - 2 (i + 0.5) / size``; inside
-/// the disc ``u^2 + v^2 <= 1`` its normal is ``(u, v, sqrt(1 - u^2 - v^2))``.
+/// The view is ``sh9 render``'s default camera: it looks towards the map's
+/// centre +z (x right, y up in the image), so it sees the side of the
+/// sphere that faces -z and the centre pixel shows the normal -z (README,
+/// "Rendering frame"). Pixel ``(i, j)`` (row ``i`` from the top) has
+/// ``u = (2 (j + 0.5) / size) - 1``, ``v = 1 - 2 (i + 0.5) / size``; inside
+/// the disc ``u^2 + v^2 <= 1`` its normal is ``(u, v, -sqrt(1 - u^2 - v^2))``.
 ///
 /// ``coeffs``: ``(9, 3)`` raw L_lm in ``frame`` (``"probe"`` or
 /// ``"threejs"``; the view is defined in the probe frame). ``size``: image
@@ -67,7 +68,8 @@ pub fn render_sphere<'py>(
                     if r2 > 1.0 {
                         continue;
                     }
-                    let n = [u, v, (1.0 - r2).sqrt()];
+                    // Towards the camera (scene +Z) in the probe frame.
+                    let n = sh9::frame::probe_from_scene([u, v, (1.0 - r2).sqrt()]);
                     let e = sh9::irradiance(&c, n);
                     let px = &mut row[4 * j..4 * j + 4];
                     for ch in 0..3 {

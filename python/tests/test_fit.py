@@ -45,7 +45,8 @@ def test_normal_buffer_with_mask():
     zz = 1 - u * u - v * v
     inside = zz > 0.01
     normals = np.zeros((size, size, 3))
-    normals[inside] = np.stack([u, v, np.sqrt(np.clip(zz, 0, 1))], axis=-1)[inside]
+    # render_sphere's normals: the visible side faces -z.
+    normals[inside] = np.stack([u, v, -np.sqrt(np.clip(zz, 0, 1))], axis=-1)[inside]
     # Unknown albedo: the lighting of a white surface, 0.8 x the truth.
     r = sh9.fit(img, normals, mask=inside)
     err = np.linalg.norm(r["coefficients"] - 0.8 * GRACE) / np.linalg.norm(0.8 * GRACE)

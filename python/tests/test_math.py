@@ -177,21 +177,22 @@ def test_render_sphere() -> None:
     img = sh9.render_sphere(coeffs, size, albedo=(1.0, 0.5, 0.25))
     assert img.shape == (size, size, 4) and img.dtype == np.float32
     c = size // 2
-    # The centre pixel sees the normal +z: (1 + 2/3) * albedo.
-    np.testing.assert_allclose(img[c, c, :3], np.array([1.0, 0.5, 0.25]) * 5 / 3, rtol=1e-4)
+    # The centre pixel faces the camera, the normal -z (sh9 render's
+    # default view looks towards +z): (1 - 2/3) * albedo.
+    np.testing.assert_allclose(img[c, c, :3], np.array([1.0, 0.5, 0.25]) / 3, rtol=1e-4)
     assert img[c, c, 3] == 1.0
     assert np.all(img[0, 0] == 0) and np.all(img[-1, -1] == 0)
     # Every pixel: albedo * E(n) / pi with the documented normal.
     u = 2 * (np.arange(size) + 0.5) / size - 1
     uu, vv = np.meshgrid(u, -u)
     inside = uu**2 + vv**2 <= 1
-    n = np.stack([uu, vv, np.sqrt(np.clip(1 - uu**2 - vv**2, 0, 1))], axis=-1)
+    n = np.stack([uu, vv, -np.sqrt(np.clip(1 - uu**2 - vv**2, 0, 1))], axis=-1)
     want = sh9.irradiance(coeffs, n[inside]) * np.array([1.0, 0.5, 0.25]) / math.pi
     np.testing.assert_allclose(img[inside][:, :3], want, rtol=1e-6)
     assert np.all(img[~inside] == 0) and np.all(img[inside][:, 3] == 1)
     # Albedo: a number, an array, or None for the CLI's 0.8.
     grey = sh9.render_sphere(coeffs, size, albedo=0.5)
-    np.testing.assert_allclose(grey[c, c, :3], 0.5 * 5 / 3, rtol=1e-4)
+    np.testing.assert_allclose(grey[c, c, :3], 0.5 / 3, rtol=1e-4)
     assert np.array_equal(sh9.render_sphere(coeffs, size, albedo=np.array([0.8, 0.8, 0.8])), sh9.render_sphere(coeffs, size))
 
 

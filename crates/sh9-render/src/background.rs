@@ -3,8 +3,10 @@
 //!
 //! The environment background is looked up on the CPU: for every pixel the
 //! renderer computes the camera ray through the pixel centre
-//! ([`crate::camera::Camera::ray`]), rotates it into the map
-//! (`R^T d` for an environment rotated by `R`) and calls
+//! ([`crate::camera::Camera::ray`], in the scene frame), takes it into the
+//! probe frame ([`sh9::frame::PROBE_FROM_SCENE`]: the scene's -Z is the
+//! map's centre +z), rotates it into the map (`R^T d` for an environment
+//! rotated by `R`) and calls
 //! [`sh9::layout::sample_bilinear`] — the very direction -> texel mapping of
 //! the layout that projected the coefficients. The result (linear radiance,
 //! one texel per pixel) is uploaded as a float texture and drawn first by
@@ -28,7 +30,7 @@ pub struct EnvMap {
     pub width: usize,
     /// Height in pixels.
     pub height: usize,
-    /// How pixels map to directions of the world (= probe) frame.
+    /// How pixels map to directions of the probe frame.
     pub layout: EnvLayout,
 }
 
@@ -62,16 +64,18 @@ impl EnvMap {
         })
     }
 
-    /// Radiance seen in world direction `d` when the environment is rotated
-    /// by `rotation` (a feature at direction `v` of the map appears at
-    /// `rotation v`).
+    /// Radiance seen in scene direction `d` (a camera ray) when the
+    /// environment is rotated by `rotation` in the probe frame (a feature at
+    /// direction `v` of the map appears at `rotation v`): the map at
+    /// `rotation^T PROBE_FROM_SCENE d` ([`sh9::frame::PROBE_FROM_SCENE`]).
     pub fn radiance(&self, rotation: &Mat3, d: [f64; 3]) -> [f32; 3] {
         let view = ImageView {
             width: self.width,
             height: self.height,
             data: &self.data,
         };
-        let local = frame::mat3_mul_vec(&frame::transpose(rotation), d);
+        let probe = frame::probe_from_scene(d);
+        let local = frame::mat3_mul_vec(&frame::transpose(rotation), probe);
         sh9::layout::sample_bilinear(&view, &self.layout, math::normalize(local))
     }
 }

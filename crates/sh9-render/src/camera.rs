@@ -1,15 +1,19 @@
 //! The orbit camera, its matrices and its per-pixel rays.
 //!
-//! World frame = sh9's canonical frame (x right, y up, +z the centre of the
-//! angular probe). At yaw 0, pitch 0 the camera sits on the +z side of the
-//! target looking down -z (the OpenGL/glTF default view), so it sees the
-//! side of the object that faces the probe's centre direction. Positive yaw
-//! moves the camera towards +x (orbits to the right around +y), positive
-//! pitch raises it (looks down on the object). Pitch is limited to
-//! [-90, 90]; the screen's right vector is always horizontal,
-//! `(cos yaw, 0, -sin yaw)`, so the poles are well defined: at pitch -90 the
-//! camera looks up +y from below with +x to the right and +z up on screen —
-//! the z-up view in which RH2001 draws the basis functions.
+//! The camera lives in the scene frame (the renderer's "world"): a mesh's own axes, glTF's (+Y up,
+//! +Z the front of the asset). At yaw 0, pitch 0 the camera sits on the +Z
+//! side of the target looking down -Z (the OpenGL/glTF default view), so it
+//! sees the front of the asset. The scene sits in the probe frame by
+//! [`sh9::frame::PROBE_FROM_SCENE`] (X, Y, Z -> x, y, -z): the default view
+//! looks towards the map's centre (+z), with the map's right (+x) to the
+//! right and a latlong's seam (-z) behind the camera. Positive yaw moves
+//! the camera towards +X (orbits to the right around +Y), positive pitch
+//! raises it (looks down on the object). Pitch is limited to [-90, 90]; the
+//! screen's right vector is always horizontal, `(cos yaw, 0, -sin yaw)`, so
+//! the poles are well defined: at pitch -90 the camera looks up +Y from
+//! below with +X to the right and +Z up on screen; at pitch 90 it looks
+//! down with +X to the right and -Z (the probe's +z) up on screen, the
+//! view `sh9 figures` uses for RH2001's z-up drawings of the basis.
 
 use crate::math::{self, Mat4, Vec3};
 use crate::mesh::Bounds;
@@ -52,7 +56,7 @@ impl Default for OrbitCamera {
 /// A resolved pinhole camera.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
-    /// Camera position in world units (the scene's).
+    /// Camera position in scene units.
     pub eye: Vec3,
     /// The point looked at.
     pub target: Vec3,

@@ -1,6 +1,8 @@
 //! A CPU reference renderer for one sphere: per pixel, the camera ray
 //! ([`Camera::ray`], the same rays the rasteriser samples), an analytic
-//! ray-sphere intersection for the exact normal, irradiance by the nine-term
+//! ray-sphere intersection for the exact normal (taken into the probe frame
+//! by [`sh9::frame::PROBE_FROM_SCENE`], as the GPU's normal matrix does),
+//! irradiance by the nine-term
 //! sum [`sh9::irradiance::irradiance`] (not the quadratic form the shader
 //! uses), the same Lambertian shading, exposure, tone map and sRGB encoding
 //! as the GPU path. Used by the tests to check the GPU images.
@@ -15,7 +17,7 @@ use std::f64::consts::PI;
 /// What the reference needs to know.
 #[derive(Clone, Debug)]
 pub struct SphereRef<'a> {
-    /// Centre in world units.
+    /// Centre in scene units.
     pub center: [f64; 3],
     /// Radius in world units.
     pub radius: f64,
@@ -101,7 +103,7 @@ pub fn render_sphere(s: &SphereRef, camera: &Camera, width: u32, height: u32) ->
                 Some(t) => {
                     let p = math::add(camera.eye, math::scale(d, t));
                     let n = math::normalize(math::sub(p, s.center));
-                    let e = sh9::irradiance::irradiance(s.coeffs, n);
+                    let e = sh9::irradiance::irradiance(s.coeffs, sh9::frame::probe_from_scene(n));
                     let rad: [f32; 3] = std::array::from_fn(|c| {
                         (f64::from(s.albedo[c]) * e[c].max(0.0) / PI) as f32
                     });

@@ -21,7 +21,10 @@ pub struct Uniforms {
     pub view_proj: [[f32; 4]; 4],
     /// World-from-object, columns.
     pub model: [[f32; 4]; 4],
-    /// Inverse transpose of the model's 3x3 part (in a 4x4), columns.
+    /// Probe-from-object for normals, columns: the inverse transpose of the
+    /// model's 3x3 part (object to scene), then
+    /// [`sh9::frame::PROBE_FROM_SCENE`] (scene to probe), so the shader's
+    /// normals are in the frame of the irradiance matrices.
     pub normal_matrix: [[f32; 4]; 4],
     /// Red irradiance matrix of RH2001 eq. 12 (symmetric).
     pub irr_r: [[f32; 4]; 4],
@@ -63,7 +66,7 @@ impl Uniforms {
         Uniforms {
             view_proj: math::to_wgsl_cols(view_proj),
             model: math::to_wgsl_cols(model),
-            normal_matrix: math::to_wgsl_cols(&math::normal_matrix(model)),
+            normal_matrix: math::to_wgsl_cols(&probe_normal_matrix(model)),
             irr_r: math::to_wgsl_cols(&irradiance[0]),
             irr_g: math::to_wgsl_cols(&irradiance[1]),
             irr_b: math::to_wgsl_cols(&irradiance[2]),
@@ -74,6 +77,19 @@ impl Uniforms {
             _pad: 0,
         }
     }
+}
+
+/// The normal matrix of `model` (row-major) followed by the scene-to-probe
+/// mirror: it takes an object-space normal to the probe frame, in which
+/// the shader evaluates `E(n) = n^T M n`. The mirror only negates the third
+/// row (exact in f32).
+pub fn probe_normal_matrix(model: &Mat4) -> Mat4 {
+    let mut n = math::normal_matrix(model);
+    let p = sh9::frame::mat3_mul(&sh9::frame::PROBE_FROM_SCENE, &math::upper3(&n));
+    for (row, p_row) in n.iter_mut().zip(p) {
+        row[..3].copy_from_slice(&p_row);
+    }
+    n
 }
 
 /// The shader's tone-mapping code for an operator.
@@ -101,6 +117,19 @@ mod tests {
         assert_eq!(off(u.base_color.as_ptr() as *const u8), 384);
         assert_eq!(off(&u.exposure as *const f32 as *const u8), 400);
         assert_eq!(off(&u.flags as *const u32 as *const u8), 408);
+    }
+
+    #[test]
+    fn normals_reach_the_shader_in_the_probe_frame() {
+        // A normal facing the default camera (scene +Z) is the probe's -z;
+        // scene X and Y are the probe's x and y.
+        let n = probe_normal_matrix(&math::IDENTITY4);
+        let apply = |v: [f64; 3]| -> [f64; 3] {
+            std::array::from_fn(|i| (0..3).map(|k| n[i][k] * v[k]).sum())
+        };
+        assert_eq!(apply([0.0, 0.0, 1.0]), [0.0, 0.0, -1.0]);
+        assert_eq!(apply([1.0, 0.0, 0.0]), [1.0, 0.0, 0.0]);
+        assert_eq!(apply([0.0, 1.0, 0.0]), [0.0, 1.0, 0.0]);
     }
 
     #[test]

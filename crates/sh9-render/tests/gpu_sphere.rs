@@ -231,10 +231,11 @@ fn l10_alone_is_a_top_to_bottom_gradient() {
     let c = only("L10", 0.5);
     let mut s = RenderSettings::new(W, H, Lighting::from_coeffs(&c));
     s.exposure = 4.0;
-    // Y10 is proportional to z. Seen from below (pitch -90: camera on -y,
-    // +x right, +z up on screen, RH2001's z-up view) L10 > 0 brightens the
-    // top and darkens the bottom.
-    s.camera.pitch_deg = -90.0;
+    // Y10 is proportional to z. Seen from above (pitch 90: camera on +y,
+    // +x right and, the scene's -Z being the probe's +z, +z up on screen:
+    // RH2001's z-up view, `sh9 figures`'s) L10 > 0 brightens the top and
+    // darkens the bottom.
+    s.camera.pitch_deg = 90.0;
     let img = r.render(&scene, &s).unwrap();
     img.save(&out_dir("l10").join("l10.png")).unwrap();
     let x = W / 2;

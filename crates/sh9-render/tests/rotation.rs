@@ -36,13 +36,20 @@ fn lighting_and_background_rotate_together() {
         let r = sh9::rotation::from_yaw_pitch_roll(yaw, pitch, roll);
         let rv = sh9::frame::mat3_mul_vec(&r, v);
         let lit = Lighting::rotated(&c, &r);
-        // Background: the patch is seen looking along R v, not along v.
+        // Background: the patch is seen looking along R v, not along v
+        // (probe-frame directions; a camera ray is in the scene frame,
+        // taken to the probe by the mirror PROBE_FROM_SCENE, its own
+        // inverse).
+        let ray = sh9::frame::probe_from_scene;
         assert!(
-            env.radiance(&lit.rotation, rv)[0] > 40.0,
+            env.radiance(&lit.rotation, ray(rv))[0] > 40.0,
             "background at R v"
         );
         if dot(v, rv) < 0.9 {
-            assert!(env.radiance(&lit.rotation, v)[0] < 1.0, "background at v");
+            assert!(
+                env.radiance(&lit.rotation, ray(v))[0] < 1.0,
+                "background at v"
+            );
         }
         // Lighting: the brightest normal is R v (the patch is round, so the
         // irradiance peaks on its axis).

@@ -75,6 +75,38 @@ impl Frame {
     }
 }
 
+/// Where a scene sits in the probe frame when sh9 draws it (`sh9 render`,
+/// the viewer's 3D view, `sh9 fit --sphere`, Python's `render_sphere`):
+/// `d_probe = PROBE_FROM_SCENE d_scene`.
+///
+/// A scene's own axes are glTF's: +Y up, +Z the front of the asset, and the
+/// default camera sits on the +Z side looking down -Z with +X to the right
+/// of the image. The probe frame's layouts put the centre of a map at +z
+/// with +x to its right and +y up (the layout table of README.md). Taking
+/// the scene's X, Y as the probe's x, y and its Z as -z makes both hold at
+/// once: the camera sees the front of the mesh, behind it the centre of the
+/// map, right and up as the map's file shows them (not mirrored), and a
+/// latlong's seam (-z) behind the camera. The matrix is a mirror (det -1):
+/// the probe frame reads a map mirrored against a right-handed scene (the
+/// `--frame threejs` change of axes is one too), and this mirror undoes
+/// that. From the scene frame to three.js's world it leaves a proper
+/// quarter turn about +y (three.js shows the same image un-mirrored), and
+/// it is the z mirror Babylon.js's glTF loader puts between a glTF asset
+/// and Babylon's frame, in which the `--format babylon` export is the probe
+/// frame.
+///
+/// The coefficients, JSON documents and exports stay in the probe frame;
+/// this is only how the drawing places a scene in it. The matrix is its own
+/// inverse (and its own transpose), so it also gives `d_scene` from
+/// `d_probe`.
+pub const PROBE_FROM_SCENE: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+
+/// `PROBE_FROM_SCENE d`: a scene-frame direction (a mesh normal, a camera
+/// ray) in the probe frame, or back (the matrix is its own inverse).
+pub fn probe_from_scene(d: [f64; 3]) -> [f64; 3] {
+    mat3_mul_vec(&PROBE_FROM_SCENE, d)
+}
+
 /// The 3x3 identity matrix.
 pub const IDENTITY: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
@@ -132,4 +164,32 @@ pub fn convert(c: &ShCoeffs, from: Frame, to: Frame) -> ShCoeffs {
     // d_to = R_to d_probe = R_to R_from^T d_from
     let r = mat3_mul(&to.from_probe(), &transpose(&from.from_probe()));
     transform(c, &r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::det;
+
+    #[test]
+    fn probe_from_scene_puts_the_front_camera_before_the_map_centre() {
+        // The default camera looks down the scene's -Z: it sees the map's
+        // centre +z; its right +X is the map's right +x; up stays up.
+        assert_eq!(probe_from_scene([0.0, 0.0, -1.0]), [0.0, 0.0, 1.0]);
+        assert_eq!(probe_from_scene([1.0, 0.0, 0.0]), [1.0, 0.0, 0.0]);
+        assert_eq!(probe_from_scene([0.0, 1.0, 0.0]), [0.0, 1.0, 0.0]);
+        // Its own inverse and transpose; a mirror.
+        assert_eq!(mat3_mul(&PROBE_FROM_SCENE, &PROBE_FROM_SCENE), IDENTITY);
+        assert_eq!(transpose(&PROBE_FROM_SCENE), PROBE_FROM_SCENE);
+        assert_eq!(det(&PROBE_FROM_SCENE), -1.0);
+    }
+
+    #[test]
+    fn scene_to_threejs_is_a_quarter_turn_about_y() {
+        // three.js from scene = (three.js from probe)(probe from scene):
+        // a rotation (det +1) about +y by -90 degrees, exactly.
+        let m = mat3_mul(&Frame::ThreeJs.from_probe(), &PROBE_FROM_SCENE);
+        assert_eq!(det(&m), 1.0);
+        assert_eq!(m, [[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]]);
+    }
 }

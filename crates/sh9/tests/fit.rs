@@ -33,14 +33,15 @@ fn ball() -> SphereGeometry {
 }
 
 /// The normal of pixel (x, y) of [`ball`], written out independently of
-/// the code under test: x right, y up, +z towards the viewer.
+/// the code under test: the probe frame as `sh9 render`'s default camera
+/// sees it, x right, y up, the visible side facing -z (towards the viewer).
 fn ball_normal(x: usize, y: usize) -> Option<[f64; 3]> {
     let (u, v) = (
         (x as f64 + 0.5 - 32.0) / 30.0,
         -(y as f64 + 0.5 - 32.0) / 30.0,
     );
     let zz = 1.0 - u * u - v * v;
-    (zz > 0.0).then(|| [u, v, zz.sqrt()])
+    (zz > 0.0).then(|| [u, v, -zz.sqrt()])
 }
 
 /// A `SIZE`^2 image of the ball with radiance `f(n)`, black around it.
@@ -145,9 +146,10 @@ fn hemisphere_conditioning() {
     // degrees of the silhouette are not seen, 4.69 of the 2 pi sr)
     // determines all nine coefficients, but not equally well. The
     // singular vectors come in the pattern docs/fit.md explains: the
-    // best-determined is mostly L00 + L10 (the mean brightness facing the
-    // camera); the worst, at 1/53 of it, is L00 - 1.6 L10 + 1.7 L20, a
-    // combination that is nearly constant over the front hemisphere.
+    // best-determined is mostly L00 - L10 (the mean brightness facing the
+    // camera, which is the probe's -z); the worst, at 1/53 of it, is
+    // L00 + 1.6 L10 + 1.7 L20, a combination that is nearly constant over
+    // the front hemisphere.
     let data = render(lambertian(&grace(), [1.0; 3]));
     let f = fit::fit(&samples_of(&data), &FitOptions::default()).unwrap();
     let c = &f.conditioning;
@@ -161,7 +163,12 @@ fn hemisphere_conditioning() {
             assert!(v.abs() < 1e-6, "{worst:?}");
         }
     }
-    assert!(worst[2] < -0.5 && worst[6] > 0.5, "{worst:?}");
+    // L10 and L20 with the same sign (the vector's overall sign is the
+    // SVD's choice).
+    assert!(
+        worst[2].abs() > 0.5 && worst[6].abs() > 0.5 && worst[2] * worst[6] > 0.0,
+        "{worst:?}"
+    );
 }
 
 /// Reduction factors of the seven shared probes (sh9_testkit::probes::DEBEVEC
@@ -278,7 +285,7 @@ fn robust_fit_resists_a_specular_highlight() {
     let clean = fit::fit(&noisy_samples(7), &known_white()).unwrap();
     let e0 = clean.coeffs.rel_l2(&truth);
     let mut s = noisy_samples(7);
-    add_highlight(&mut s, [0.35, 0.45, 0.82]);
+    add_highlight(&mut s, [0.35, 0.45, -0.82]); // on the visible side (-z)
     let plain = fit::fit(&s, &known_white()).unwrap();
     let robust = fit::fit(
         &s,

@@ -73,16 +73,21 @@ pub fn run(a: FiguresArgs) -> Result<()> {
     let scene = renderer
         .upload(&sphere)
         .map_err(|e| CliError::runtime(e.to_string()))?;
-    // RH2001's axes: z up. The camera sits on -y looking along +y, x to the
-    // right (pitch -90 of the orbit camera).
+    // RH2001's axes: z up, x to the right. The scene's -Z is the probe's +z
+    // (sh9::frame::PROBE_FROM_SCENE), so the orbit camera at pitch 90 (above,
+    // looking down +y) has the probe's +z up and +x to the right. The paper
+    // looks from -y; the four functions are even in y, so the images are
+    // the same.
     let camera = OrbitCamera {
-        pitch_deg: -90.0,
+        pitch_deg: 90.0,
         ..Default::default()
     };
     let mut index = String::from(
         "# RH2001 Figures 3-6\n\nA white (albedo 1) Lambertian sphere lit by a single hand-set coefficient,\n\
          rendered by `sh9 figures` with the quadratic form of RH2001 eq. 12 on the GPU.\n\
-         View: z up, x to the right, the camera on -y. Where the irradiance of the\n\
+         View: z up, x to the right, the camera on +y looking down (RH2001 looks\n\
+         from -y; these four functions are even in y, so the images are the same).\n\
+         Where the irradiance of the\n\
          single term is negative the sphere is black (irradiance is clamped at 0);\n\
          the background is grey so those parts still read as the sphere.\n\
          Each figure is exposed so that its brightest point is near white; the\n\

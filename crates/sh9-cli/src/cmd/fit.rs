@@ -24,9 +24,10 @@ const EXAMPLES: &str = "Examples:
   sh9 fit --sphere ball.exr --format threejs  # straight to an engine
   sh9 fit --sphere ball.exr --figure fit.png  # input | re-rendered | error
 
-Frame: the coefficients are in the camera frame for --sphere (x right, y up,
-+z towards the camera = sh9's probe frame for `sh9 render`'s default camera)
-and in the normals' frame for --normals.";
+Frame: for --sphere the probe frame as `sh9 render`'s default camera sees it
+(x right and y up on the image, +z the direction the camera looks, so the
+ball's visible side faces -z; a ball rendered by `sh9 render` fits back to
+its lighting); for --normals the normals' frame.";
 
 #[derive(Args, Debug)]
 #[command(before_help = EXAMPLES)]

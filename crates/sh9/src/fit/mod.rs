@@ -21,8 +21,9 @@
 //! [`crate::ImageView`]s, masks as `&[bool]`.
 //!
 //! Frame: the coefficients are in the frame of the normals. For a sphere
-//! ([`sphere`]) that is the camera's: x right, y up, +z towards the camera,
-//! which is sh9's probe frame for `sh9 render`'s default camera.
+//! ([`sphere`]) that is sh9's probe frame as `sh9 render`'s default camera
+//! sees it: x right, y up on the image, +z the direction the camera looks
+//! (the ball's visible side faces -z).
 
 mod error;
 mod estimate;

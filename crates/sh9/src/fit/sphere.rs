@@ -3,9 +3,14 @@
 //! the solid angle of normals each pixel covers (the weight that makes the
 //! fit an integral over the sphere of normals, not over image area).
 //!
-//! Frame: the camera's, which is sh9's probe frame seen by `sh9 render`'s
-//! default camera (yaw 0, pitch 0): **x right and y up on the image, +z
-//! towards the camera**; the normal at the centre of the ball is +z.
+//! Frame: sh9's probe frame as `sh9 render`'s default camera (yaw 0, pitch
+//! 0) sees it: **x right and y up on the image, +z the direction the camera
+//! looks** (away from it, behind the ball); the normal at the centre of the
+//! ball is -z. The geometry is worked out in the camera's own right-handed
+//! frame (x right, y up, +z towards the camera, the scene frame of
+//! `sh9 render`) and each normal is taken into the probe frame by
+//! [`crate::frame::PROBE_FROM_SCENE`], as the renderer does: so a ball
+//! rendered by `sh9 render` fits back to the coefficients it was lit by.
 //!
 //! Pixel coordinates are continuous: pixel `(x, y)` (row 0 at the top)
 //! covers `[x, x + 1) x [y, y + 1)` and its centre is `(x + 0.5, y + 0.5)`,
@@ -27,10 +32,10 @@ pub struct Circle {
 /// How the image was taken.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SphereCamera {
-    /// Parallel projection along -z (a long lens, or a render with an
-    /// orthographic camera).
+    /// Parallel projection along the view direction (a long lens, or a
+    /// render with an orthographic camera).
     Orthographic,
-    /// A pinhole camera looking along -z with this vertical field of view
+    /// A pinhole camera looking along the view direction with this vertical field of view
     /// (degrees), square pixels, the optical axis through the image centre
     /// (`sh9 render`'s camera).
     Perspective {
@@ -145,9 +150,16 @@ impl SphereGeometry {
         normalize([nx * t * aspect, ny * t, -1.0])
     }
 
-    /// The outward unit normal where the ray through `(u, v)` first meets
-    /// the sphere, if it does.
+    /// The outward unit normal (probe frame) where the ray through `(u, v)`
+    /// first meets the sphere, if it does.
     pub fn normal_at(&self, u: f64, v: f64) -> Option<[f64; 3]> {
+        self.camera_normal_at(u, v)
+            .map(crate::frame::probe_from_scene)
+    }
+
+    /// [`SphereGeometry::normal_at`] in the camera's frame (x right, y up,
+    /// +z towards the camera).
+    fn camera_normal_at(&self, u: f64, v: f64) -> Option<[f64; 3]> {
         let Circle { cx, cy, r } = self.circle;
         match self.camera {
             SphereCamera::Orthographic => {
@@ -249,16 +261,16 @@ mod tests {
             100,
         )
         .unwrap();
-        // Centre pixel (49.5..50.5 around 50): the normal is +z, the
-        // Gauss-map area 1 / r^2.
+        // Centre pixel (49.5..50.5 around 50): the normal faces the camera,
+        // the probe's -z; the Gauss-map area 1 / r^2.
         let n = g.normal_at(50.0, 50.0).unwrap();
-        assert_eq!(n, [0.0, 0.0, 1.0]);
+        assert_eq!(n, [0.0, 0.0, -1.0]);
         let (n, a) = g.pixel(69, 49, 1.0).unwrap();
         // Pixel centre (69.5, 49.5): x = 19.5/40, y = 0.5/40.
         assert!((n[0] - 19.5 / 40.0).abs() < 1e-15 && (n[1] - 0.5 / 40.0).abs() < 1e-15);
         // Central differences are second-order: within 1e-3 relative of
         // the exact 1 / (r^2 n_z) this far from the rim.
-        let exact = 1.0 / (40.0 * 40.0 * n[2]);
+        let exact = 1.0 / (40.0 * 40.0 * -n[2]);
         assert!((a / exact - 1.0).abs() < 1e-3, "{a} vs {exact}");
         assert!(g.pixel(90, 50, 1.0).is_none());
     }
@@ -276,13 +288,15 @@ mod tests {
             128,
         )
         .unwrap();
+        // Towards the camera is the probe's -z.
         let n = g.normal_at(64.0, 64.0).unwrap();
-        assert!((n[2] - 1.0).abs() < 1e-12, "{n:?}");
+        assert!((n[2] + 1.0).abs() < 1e-12, "{n:?}");
         // Seen in perspective, the outline is where the view ray grazes the
         // sphere: the normal there is perpendicular to the ray, so the
-        // normal just inside the outline tilts past 90 degrees from +z.
+        // normal just inside the outline tilts past 90 degrees from -z;
+        // the image's right is +x.
         let edge = g.normal_at(64.0 + 29.99, 64.0).unwrap();
-        assert!(edge[2] < 0.25 && edge[0] > 0.9, "{edge:?}");
+        assert!(edge[2] > -0.25 && edge[0] > 0.9, "{edge:?}");
     }
 
     #[test]
