@@ -135,13 +135,14 @@ function sh9Render(cj, name) {
  * view ray): the "disc" inside and the "rim" outside, where the view grazes
  * the faceted surface and a pixel's normal error grows as 1/cos of that
  * angle. Pixels partly covered in either image (anti-aliased silhouette),
- * and their neighbours, are left out. `mirror`: the engine's image is the left-right mirror of sh9's
- * (three.js's frame has det -1). Returns the largest and mean |difference|
+ * and their neighbours, are left out. The images are compared pixel for
+ * pixel: each engine's camera looks from where sh9 render's does, and
+ * screen right is the probe's +x in all four (README, "Rendering frame").
+ * Returns the largest and mean |difference|
  * as fractions of sh9's brightest pixel, and writes the difference image.
  */
-function compare(engine, ours, name, mirror) {
+function compare(engine, ours, name) {
   const at = (x, y) => 4 * (y * SIZE + x);
-  const ex = (x) => (mirror ? SIZE - 1 - x : x);
   let peak = 0, covered = 0;
   for (let i = 0; i < SIZE * SIZE; i++) {
     if (ours[4 * i + 3] < 1) continue;
@@ -157,7 +158,7 @@ function compare(engine, ours, name, mirror) {
       for (let dx = -1; dx <= 1; dx++) {
         const xx = x + dx, yy = y + dy;
         if (xx < 0 || yy < 0 || xx >= SIZE || yy >= SIZE) return false;
-        if (ours[at(xx, yy) + 3] < 1 || engine[at(ex(xx), yy) + 3] < 1) return false;
+        if (ours[at(xx, yy) + 3] < 1 || engine[at(xx, yy) + 3] < 1) return false;
       }
     return true;
   };
@@ -173,7 +174,7 @@ function compare(engine, ours, name, mirror) {
         // sh9 render clamps E at 0 (ringing can make the polynomial
         // negative); three.js writes the negative value into the float
         // target. On screen both are black: compare max(0, engine).
-        const d = Math.abs(Math.max(0, engine[at(ex(x), y) + c]) - ours[at(x, y) + c]) / peak;
+        const d = Math.abs(Math.max(0, engine[at(x, y) + c]) - ours[at(x, y) + c]) / peak;
         diff[at(x, y) + c] = d;
         s.max = Math.max(s.max, d);
         s.sum += d / 3;
@@ -185,10 +186,10 @@ function compare(engine, ours, name, mirror) {
 }
 
 /**
- * The figure: sh9 render | the engine (mirrored back) | |difference| x 100,
+ * The figure: sh9 render | the engine | |difference| x 100,
  * side by side, each scaled by 1/peak and sRGB-encoded, as an 8-bit PNG.
  */
-function writeFigure(path, ours, engine, mirror) {
+function writeFigure(path, ours, engine) {
   let peak = 0;
   for (let i = 0; i < SIZE * SIZE; i++) if (ours[4 * i + 3] >= 1) peak = Math.max(peak, ours[4 * i], ours[4 * i + 1], ours[4 * i + 2]);
   const W = 3 * SIZE;
@@ -200,7 +201,7 @@ function writeFigure(path, ours, engine, mirror) {
   for (let y = 0; y < SIZE; y++)
     for (let x = 0; x < SIZE; x++) {
       const src = 4 * (y * SIZE + x); // bottom row first
-      const e = 4 * (y * SIZE + (mirror ? SIZE - 1 - x : x));
+      const e = src;
       const row = SIZE - 1 - y; // PNG: top row first
       for (let c = 0; c < 3; c++) {
         const a = ours[src + c] / peak, b = Math.max(0, engine[e + c]) / peak;
@@ -318,11 +319,14 @@ for (const engine of ENGINES)
       const got = await engine.render(light, peakOf(ours));
       const img = Float32Array.from(got.pixels);
       writePfm(join(artifacts, `${engine.tag}-${name}.engine.pfm`), img);
-      // Each engine's image is the mirror of sh9 render's on screen:
-      // three.js's axes (det -1), Babylon's left-handed scene, Filament's
-      // frame (cmgen's mirrored cube map, X = -x_probe).
-      const { disc, rim } = compare(img, ours, `${engine.tag}-${name}`, true);
-      writeFigure(join(artifacts, `${engine.tag}-${name}.png`), ours, img, true);
+      // Pixel for pixel, no mirror: sh9's scene frame is a mirror of the
+      // probe frame (sh9::frame::PROBE_FROM_SCENE), and so is each engine's
+      // frame of the export (three.js's axes, det -1; Babylon's left-handed
+      // scene; Filament's X = -x_probe), so the same camera sees the same
+      // image in all four. Until session 4 each engine's image was the
+      // left-right mirror of sh9 render's.
+      const { disc, rim } = compare(img, ours, `${engine.tag}-${name}`);
+      writeFigure(join(artifacts, `${engine.tag}-${name}.png`), ours, img);
       console.log(`${engine.name} ${engine.version(got.info)} vs sh9 render, ${name}: disc max ${pct(disc.max)} mean ${pct(disc.mean)} (${disc.n} px), rim max ${pct(rim.max)} (${rim.n} px), of the peak`);
       const [tolDisc, tolRim] = engine.tol;
       assert.ok(disc.n > 0.15 * SIZE * SIZE, `${name}: too few sphere pixels (${disc.n})`);
@@ -330,7 +334,7 @@ for (const engine of ENGINES)
       assert.ok(rim.max < tolRim, `${name}: rim ${rim.max}`);
 
       const bad = await engine.render(engine.mirror(light), peakOf(ours));
-      const rm = compare(Float32Array.from(bad.pixels), ours, `${engine.tag}-${name}-mirrored`, true);
+      const rm = compare(Float32Array.from(bad.pixels), ours, `${engine.tag}-${name}-mirrored`);
       console.log(`  the mirrored export: disc max ${pct(rm.disc.max)}`);
       assert.ok(rm.disc.max > 10 * tolDisc, `${name}: the mirrored export passed (${rm.disc.max})`);
     });

@@ -24,7 +24,8 @@ fn coeffs_of(doc: &Value) -> ShCoeffs {
 }
 
 /// A unit ball at distance 4 on the axis of a 40-degree pinhole camera
-/// (sh9 render's camera: `Camera::ray`, the rasteriser's rays), its
+/// (sh9 render's default camera: `Camera::ray`, the rasteriser's rays; the
+/// visible side faces the probe's -z), its
 /// radiance `albedo / pi * E(n)` in linear float, black around it. Returns
 /// the image and the outline's radius in pixels: `tan(asin(1/4)) /
 /// tan(20 deg) * H/2`.
@@ -50,7 +51,9 @@ fn perspective_ball(size: usize) -> (sh9_io::Image, f64) {
             let ray = cam.ray(x as f64, y as f64, size as u32, size as u32);
             if let Some(t) = intersect(cam.eye, ray, [0.0; 3], 1.0) {
                 let p = [ray[0] * t, ray[1] * t, d + ray[2] * t];
-                let e = sh9::irradiance(&grace(), p);
+                // The scene's normal in the probe frame (README,
+                // "Rendering frame": X, Y, Z -> x, y, -z).
+                let e = sh9::irradiance(&grace(), [p[0], p[1], -p[2]]);
                 img.set(
                     x,
                     y,
@@ -114,7 +117,8 @@ fn srgb_ball() -> sh9_io::Image {
             );
             let zz = 1.0 - u * u - v * v;
             if zz > 0.0 {
-                let e = sh9::irradiance(&grace(), [u, v, zz.sqrt()]);
+                // The visible side faces the probe's -z (sh9 render's view).
+                let e = sh9::irradiance(&grace(), [u, v, -zz.sqrt()]);
                 // Scaled by 1/2 so that no pixel reaches 255 (clipped).
                 img.set(
                     x,

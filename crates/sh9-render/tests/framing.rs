@@ -12,6 +12,18 @@ fn v3(v: &serde_json::Value) -> [f64; 3] {
 }
 
 #[test]
+fn the_scene_sits_in_the_probe_frame_as_the_viewer_places_it() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/framing/cases.json"
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let m: [[f64; 3]; 3] = std::array::from_fn(|i| v3(&doc["probe_from_scene"][i]));
+    assert_eq!(m, sh9::frame::PROBE_FROM_SCENE);
+}
+
+#[test]
 fn default_framing_matches_the_shared_cases() {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),

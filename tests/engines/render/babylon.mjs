@@ -4,9 +4,11 @@
 // `sphericalPolynomial` is `sh9 export --format babylon`'s (the texture's
 // pixels are black: no specular), drawn into a float RenderTargetTexture and
 // read back: linear radiance, no tone mapping. Babylon's default
-// left-handed scene; the camera is sh9 render's, at (0, 0, d) looking at the
-// origin with +y up, so the engine's image is the left-right mirror of
-// sh9's (Matrix.LookAtLH: screen right = world -x).
+// left-handed scene, in which the export is the probe frame; the camera is
+// sh9 render's, at the probe-frame (0, 0, -d) (the scene's (0, 0, d),
+// sh9::frame::PROBE_FROM_SCENE: the z mirror Babylon's glTF loader makes)
+// looking at the origin with +y up, so screen right is +x as in sh9's image
+// (Matrix.LookAtLH looking along +z): no mirror.
 //
 // What a caller must get right (each found in Babylon 9's sources, and each
 // the cause of a wrong image when missed):
@@ -87,7 +89,7 @@ window.renderBabylon = async ({ polynomial, harmonics, size, distance, fov, shPa
   const sphere = CreateSphere("sphere", { diameter: 2, segments: 62 }, scene); // (62 + 2) x 2 (62 + 2) facets
   sphere.material = material;
 
-  const camera = new TargetCamera("camera", new Vector3(0, 0, distance), scene);
+  const camera = new TargetCamera("camera", new Vector3(0, 0, -distance), scene);
   camera.setTarget(Vector3.Zero());
   camera.fov = (fov * Math.PI) / 180; // vertical (FOVMODE_VERTICAL_FIXED)
   camera.minZ = 0.1;

@@ -5,9 +5,10 @@
 // IndirectLight whose irradiance is `sh9 export --format filament`'s nine
 // float3 (IndirectLight.Builder().irradianceSh(3, ..)); no reflections
 // cube map (Filament binds its black default). The camera is sh9 render's:
-// the probe-frame eye (0, 0, d) looking at the origin with +y up, i.e.
-// (0, 0, d) in Filament's frame (X = -x_probe), so the engine's image is
-// the left-right mirror of sh9's.
+// the scene's eye (0, 0, d) is the probe-frame (0, 0, -d)
+// (sh9::frame::PROBE_FROM_SCENE), looking at the origin with +y up, i.e.
+// (0, 0, -d) in Filament's frame (X = -x_probe, Z = z_probe); screen right
+// is Filament's -X = the probe's +x, as in sh9's image: no mirror.
 //
 // What makes the image comparable (each from Filament's sources):
 // - IOR 1 (KHR_materials_ior): f0 = ((ior - 1) / (ior + 1))^2 = 0, so
@@ -116,7 +117,7 @@ window.renderFilament = async ({ sh, gain, size, distance, fov }) => {
   view.setPostProcessingEnabled(false);
   renderer.setClearOptions({ clearColor: [0, 0, 0, 0], clear: true });
   camera.setProjectionFov(fov, 1, 0.1, 100, Filament.Camera$Fov.VERTICAL);
-  camera.lookAt([0, 0, distance], [0, 0, 0], [0, 1, 0]);
+  camera.lookAt([0, 0, -distance], [0, 0, 0], [0, 1, 0]);
   camera.setExposureDirect(1);
   const ibl = Filament.IndirectLight.Builder().irradianceSh(3, new Float32Array(sh)).intensity(gain).build(engine);
   scene.setIndirectLight(ibl);

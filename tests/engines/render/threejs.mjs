@@ -3,9 +3,11 @@
 // LightProbe built from `sh9 export --format threejs` (no other light, no
 // environment map), drawn into a float render target: linear radiance,
 // no tone mapping, no output colour-space conversion (a render target is
-// linear). The camera is sh9 render's: the probe-frame eye (0, 0, d) looking
-// at the origin with +y up, in three.js's frame (X = z_probe, Y = y_probe,
-// Z = x_probe), i.e. at (d, 0, 0).
+// linear). The camera is sh9 render's: the scene's eye (0, 0, d) is the
+// probe-frame (0, 0, -d) (sh9::frame::PROBE_FROM_SCENE), looking at the
+// origin with +y up, in three.js's frame (X = z_probe, Y = y_probe,
+// Z = x_probe), i.e. at (-d, 0, 0). Screen right is three.js's +Z = the
+// probe's +x, as in sh9's image: no mirror.
 import * as THREE from 'three';
 
 window.renderThree = ({ coefficients, size, distance, fov }) => {
@@ -20,7 +22,7 @@ window.renderThree = ({ coefficients, size, distance, fov }) => {
   material.color.setRGB(0.8, 0.8, 0.8, THREE.LinearSRGBColorSpace);
   scene.add(new THREE.Mesh(new THREE.SphereGeometry(1, 128, 64), material));
   const camera = new THREE.PerspectiveCamera(fov, 1, 0.1, 100);
-  camera.position.set(distance, 0, 0);
+  camera.position.set(-distance, 0, 0);
   camera.up.set(0, 1, 0);
   camera.lookAt(0, 0, 0);
   renderer.setRenderTarget(target);

@@ -5,7 +5,7 @@
 // uniforms.gen.json, which crates/sh9-shadergen writes from naga's layout of
 // the WGSL.
 
-import { normalMatrix, toColumns, transpose3 } from '../math/mat';
+import { PROBE_FROM_SCENE, mul3, probeNormalMatrix, toColumns, transpose3 } from '../math/mat';
 import { FLAG_MIRRORED, FLAG_SRGB_IN_SHADER, type Frame, rayBasis } from './types';
 
 /** Byte size of sh9.wgsl's Uniforms (see the table in its header). */
@@ -25,7 +25,8 @@ export function packUniforms(f: Frame, baseColor: readonly number[], flags: numb
   const u32 = new Uint32Array(buf);
   fl.set(toColumns(f.viewProj), 0);
   fl.set(toColumns(f.model), 16);
-  fl.set(toColumns(normalMatrix(f.model)), 32);
+  // Normals reach the shader in the probe frame (the scene's -Z is +z).
+  fl.set(toColumns(probeNormalMatrix(f.model)), 32);
   for (let ch = 0; ch < 3; ch++) {
     // Row-major from sh9::matrices; symmetric, so rows = columns.
     for (let i = 0; i < 16; i++) fl[48 + 16 * ch + i] = f.irradiance[16 * ch + i];
@@ -39,11 +40,12 @@ export function packUniforms(f: Frame, baseColor: readonly number[], flags: numb
 }
 
 /** Packs background.wgsl's Params: right, up, forward (xyz of vec4s at 0,
- *  16, 32), the rows of R^T at 48/64/80, and (width, height, tan(fov_y/2),
- *  aspect) at 96. */
+ *  16, 32; scene frame), the rows of R^T PROBE_FROM_SCENE at 48/64/80 (a
+ *  camera ray into the probe frame, then into the unrotated map), and
+ *  (width, height, tan(fov_y/2), aspect) at 96. */
 export function packParams(f: Frame): Float32Array<ArrayBuffer> {
   const rb = rayBasis(f.camera);
-  const rt = transpose3(f.envRotation);
+  const rt = mul3(transpose3(f.envRotation), PROBE_FROM_SCENE);
   const params = new Float32Array(PARAMS_BYTES / 4);
   params.set([...rb.right, 0, ...rb.up, 0, ...rb.forward, 0], 0);
   params.set([...rt[0], 0, ...rt[1], 0, ...rt[2], 0], 12);

@@ -2,10 +2,12 @@
 // and `sh9 render` frame a scene the same way: the same constants and
 // formula, tested on the same cases (tests/framing/cases.json).
 //
-// World frame = sh9's probe frame (x right, y up, +z the centre of the
-// angular probe). At yaw 0, pitch 0 the camera sits on the +z side of the
-// target looking down -z; positive yaw orbits it toward +x, positive pitch
-// raises it.
+// The camera lives in the scene frame (a mesh's own axes, glTF's: +Y up,
+// +Z its front). At yaw 0, pitch 0 it sits on the +Z side of the target
+// looking down -Z, at the mesh's front; positive yaw orbits it toward +X,
+// positive pitch raises it. The scene sits in the probe frame by
+// PROBE_FROM_SCENE (math/mat.ts): the default view looks towards the map's
+// centre +z, the map's right +x on the right, a latlong's seam behind.
 
 import { type Box } from '../mesh/types';
 import { type Mat4, type Vec3, add, cross, dot, length, normalize, scale, sub } from './mat';

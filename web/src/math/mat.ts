@@ -69,6 +69,23 @@ export function transpose3(m: Mat3): Mat3 {
   return [0, 1, 2].map((i) => [0, 1, 2].map((j) => m[j][i]));
 }
 
+/** `a b` of two 3x3 matrices (apply `b` first). */
+export function mul3(a: Mat3, b: Mat3): Mat3 {
+  return [0, 1, 2].map((i) => [0, 1, 2].map((j) => a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j]));
+}
+
+/** Where the scene sits in the probe frame when it is drawn, `d_probe =
+ *  PROBE_FROM_SCENE d_scene`: sh9::frame::PROBE_FROM_SCENE of the core (the
+ *  README's "Rendering frame"), the same numbers, checked against
+ *  tests/framing/cases.json by Rust and by math.test.ts. The scene's -Z,
+ *  where the default camera looks, is the map's centre +z; X, Y are x, y.
+ *  A mirror, its own inverse. */
+export const PROBE_FROM_SCENE: Mat3 = [
+  [1, 0, 0],
+  [0, 1, 0],
+  [0, 0, -1],
+];
+
 /** The 4x4 of a uniform scale + translation (model matrix of a mesh). */
 export function scaleTranslate(s: number, t: Vec3): Mat4 {
   return [
@@ -77,6 +94,15 @@ export function scaleTranslate(s: number, t: Vec3): Mat4 {
     [0, 0, s, t[2]],
     [0, 0, 0, 1],
   ];
+}
+
+/** The normal matrix of `m` followed by PROBE_FROM_SCENE: object-space
+ *  normals to the probe frame, in which sh9.wgsl evaluates E(n) (as
+ *  sh9-render's `uniforms::probe_normal_matrix`). */
+export function probeNormalMatrix(m: Mat4): Mat4 {
+  const n = normalMatrix(m);
+  const p = mul3(PROBE_FROM_SCENE, n.slice(0, 3).map((r) => r.slice(0, 3)));
+  return [[...p[0], 0], [...p[1], 0], [...p[2], 0], [0, 0, 0, 1]];
 }
 
 /** Inverse transpose of the upper 3x3 of `m`, in a 4x4 (rest identity). */

@@ -60,7 +60,9 @@ const srgb8 = (l) => {
 /** Every pixel inside 95% of the sphere's disc must be sRGB(E(n) / pi)
  *  (white albedo, linear tone map, exposure 1) for the normal n the camera
  *  sees there: the ray through the pixel centre (src/math/camera.ts: eye on
- *  +z at the framing distance, fov 40) hits the unit sphere at n. Tolerance
+ *  the scene's +Z at the framing distance, fov 40) hits the unit sphere at
+ *  n, a scene-frame normal (its probe-frame normal is (n_x, n_y, -n_z):
+ *  README, "Rendering frame"). Tolerance
  *  2 levels: the GPU interpolates the normal across triangles of a 96x48
  *  UV sphere (its faceting changes n by < 1e-3), computes in f32, and the
  *  8-bit encoding rounds. */
@@ -194,11 +196,13 @@ describe('WebGPU path, and the shading of single coefficients on both back ends'
       for (let k = -0.9; k <= 0.9001; k += 0.1) col.push(px(img, cx, cy - k * r));
       for (let k = 1; k < col.length; k++) assert.ok(col[k] >= col[k - 1], `L1-1 profile not rising upward: ${col.map(Math.round)}`);
 
-      // L10 alone (Y10 = k1 z): E = 2 c2 L10 n_z. In the probe frame z points
-      // at the default camera (+z side), so seen from the front the sphere is
-      // brightest in the middle; seen from above (camera on +y, screen-up =
-      // -z) the same light is a vertical gradient, bright toward the bottom.
-      await only(page, 2, 1);
+      // L10 alone (Y10 = k1 z): E = 2 c2 L10 z for the probe-frame normal.
+      // The default camera looks towards the map's centre +z, so L10 = -1
+      // (light from -z, behind the camera) makes the sphere brightest in
+      // the middle seen from the front, E = 2 c2 n_Z of the scene normal;
+      // seen from above (camera on +Y, screen-up = scene -Z = the probe's
+      // +z) the same light is a vertical gradient, bright toward the bottom.
+      await only(page, 2, -1);
       img = await shotCanvas(page, `${backend}-L10-front`);
       checkShading(img, (n) => 2 * C2 * n[2], 'L10');
       await page.locator('#view').focus();

@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import framing from '../../../tests/framing/cases.json';
 import { defaultOrbit, projection, ray, resolve, view } from '../../src/math/camera';
-import { mul4, mul4Vec, normalMatrix, scaleTranslate, toColumns } from '../../src/math/mat';
+import { PROBE_FROM_SCENE, mul4, mul4Vec, normalMatrix, probeNormalMatrix, scaleTranslate, toColumns } from '../../src/math/mat';
 
 describe('camera', () => {
   it('default view sits on +z looking down -z with +x to the right', () => {
@@ -29,6 +29,14 @@ describe('camera', () => {
       expect(z).toBeGreaterThanOrEqual(0);
       expect(z).toBeLessThanOrEqual(1);
     }
+  });
+
+  it('places the scene in the probe frame as sh9-render does (tests/framing/cases.json)', () => {
+    expect(PROBE_FROM_SCENE).toEqual(framing.probe_from_scene);
+    // A normal facing the default camera (+Z) is the probe's -z, where the
+    // light behind the camera comes from; X and Y stay.
+    const n = probeNormalMatrix(scaleTranslate(2, [1, 2, 3]));
+    expect(n.slice(0, 3).map((r) => r.slice(0, 3))).toEqual([[0.5, 0, 0], [0, 0.5, 0], [0, 0, -0.5]]);
   });
 
   it('frames the shared cases as sh9-render does (tests/framing/cases.json)', () => {

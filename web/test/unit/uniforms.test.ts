@@ -72,9 +72,12 @@ describe('background.wgsl Params, as naga lays it out', () => {
     const at = (name: string) => member(p, name).offset / 4;
     expect(Array.from(fl.subarray(at('right'), at('right') + 3))).toEqual(f.camera.right.map(Math.fround));
     expect(Array.from(fl.subarray(at('forward'), at('forward') + 3))).toEqual(f.camera.forward.map(Math.fround));
-    // Row 0 of R^T is column 0 of R: (0, -1, 0).
+    // The rows of R^T P, P = diag(1, 1, -1) (the scene's -Z is the probe's
+    // +z): row 0 of R^T is column 0 of R, (0, -1, 0); row 2 (0, 0, 1)
+    // becomes (0, 0, -1).
     expect(Array.from(fl.subarray(at('rt0'), at('rt0') + 3))).toEqual([0, -1, 0]);
     expect(Array.from(fl.subarray(at('rt1'), at('rt1') + 3))).toEqual([1, 0, 0]);
+    expect(Array.from(fl.subarray(at('rt2'), at('rt2') + 3))).toEqual([0, 0, -1]);
     expect(fl[at('view')]).toBe(64);
     expect(fl[at('view') + 1]).toBe(48);
     expect(fl[at('view') + 3]).toBeCloseTo(64 / 48, 6);

@@ -163,6 +163,12 @@ mod tests {
             // The sphere image plus the two-line caption strip.
             assert_eq!(img.width, 96);
             assert!(img.height > 96);
+            if name == "L10" {
+                // RH2001's view is z up: Y10 = 0.488603 z with L10 > 0 lights
+                // the top of the sphere and leaves the bottom black.
+                let (top, bottom) = (img.pixel(48, 16)[0], img.pixel(48, 80)[0]);
+                assert!(top > 0.5 && bottom < 0.05, "top {top} bottom {bottom}");
+            }
         }
     }
 

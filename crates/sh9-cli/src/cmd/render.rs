@@ -22,7 +22,9 @@ const EXAMPLES: &str = "Examples:
       --yaw 30 --pitch 10 -o b.png
   sh9 render --env probe.hdr --rotate-env 90,0,0 --mesh truck.glb \\
       --tonemap aces -o t.png
-  sh9 render --mesh spot.obj --texture spot.png --env probe.hdr -o spot.png
+  # spot.obj faces -Z in its file: --yaw 180 looks at its face
+  sh9 render --mesh spot.obj --texture spot.png --env probe.hdr --yaw 180 \\
+      -o spot.png
   # linear float, transparent background:
   sh9 render --env probe.hdr --mesh m.glb --background transparent -o m.exr
   sh9 render --adapter list     # GPUs (and Mesa lavapipe/llvmpipe)
@@ -33,7 +35,17 @@ const EXAMPLES: &str = "Examples:
 Lighting: coefficients of --env (projected), of --coeffs (a `sh9 coeffs --json`
 file), or zero with --only; --set changes single coefficients on top, then
 --rotate-env turns the lighting and the environment background together.
-Without --env, --coeffs or --only the embedded default map is used.";
+Without --env, --coeffs or --only the embedded default map is used.
+
+Frame: a mesh is drawn in its own axes, glTF's (+Y up, its front facing +Z;
+OBJ files are read the same, nothing is flipped). The default camera
+(--yaw 0 --pitch 0) looks at the front, down -Z, towards the map's centre:
+the scene's X, Y, Z are the probe's x, y, -z, so behind the object is the
+centre of the map with +x to the right (as the file shows it), a latlong's
+seam is behind the camera, and the side facing the camera is lit from -z.
+--rotate-env, --animate rotate and --sun-dir act in the probe frame, as
+`sh9 coeffs --rotate` (positive yaw turns the map's centre towards +x, to the
+right). The coefficients and exports are not affected.";
 
 #[derive(Args, Debug)]
 #[command(before_help = EXAMPLES)]
