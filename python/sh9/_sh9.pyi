@@ -304,8 +304,10 @@ def fit(image: _Array, normals: Optional[_Array] = None, mask: Optional[_Array] 
     their frame; or ``None`` for a sphere image: ``circle=(x, y, r)`` in
     pixels (default: the circle of ``mask`` or of the non-black pixels),
     ``fov`` in degrees for a perspective camera (default orthographic),
-    ``rim`` pixels left out along the outline; the frame is then the
-    camera's (x right, y up, +z towards the camera). ``mask``: ``(H, W)``,
+    ``rim`` pixels left out along the outline; the frame is then the probe
+    frame as ``sh9 render``'s default camera sees it (x right, y up in the
+    image, +z the direction the camera looks: the visible side faces -z, as
+    in ``render_sphere``). ``mask``: ``(H, W)``,
     non-zero = use. ``albedo``: a number or ``(R, G, B)`` in (0, 1]; ``None``
     fits the lighting of a white surface. ``robust``: the Huber threshold
     ``k`` (``True`` = 1.345) for highlights and occluders. ``regularize``:
@@ -325,11 +327,12 @@ def fit(image: _Array, normals: Optional[_Array] = None, mask: Optional[_Array] 
 def render_sphere(coeffs: _Array, size: int = 256, albedo: Union[float, Sequence[float], _Array, None] = None, frame: str = "probe") -> _F32:
     """A Lambertian sphere lit by ``coeffs``, seen orthographically.
 
-    The camera is on the +z side of the sphere looking down -z (x right, y
-    up in the image; the view sh9's renderer uses at yaw 0), so the centre
-    pixel shows the normal +z. Pixel ``(i, j)`` (row ``i`` from the top)
-    has ``u = (2 (j + 0.5) / size) - 1``, ``v = 1 - 2 (i + 0.5) / size``; inside
-    the disc ``u^2 + v^2 <= 1`` its normal is ``(u, v, sqrt(1 - u^2 - v^2))``.
+    The view is ``sh9 render``'s default camera: it looks towards the map's
+    centre +z (x right, y up in the image), so it sees the side of the
+    sphere that faces -z and the centre pixel shows the normal -z (README,
+    "Rendering frame"). Pixel ``(i, j)`` (row ``i`` from the top) has
+    ``u = (2 (j + 0.5) / size) - 1``, ``v = 1 - 2 (i + 0.5) / size``; inside
+    the disc ``u^2 + v^2 <= 1`` its normal is ``(u, v, -sqrt(1 - u^2 - v^2))``.
 
     ``coeffs``: ``(9, 3)`` raw L_lm in ``frame`` (``"probe"`` or
     ``"threejs"``; the view is defined in the probe frame). ``size``: image

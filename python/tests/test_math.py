@@ -178,8 +178,10 @@ def test_render_sphere() -> None:
     assert img.shape == (size, size, 4) and img.dtype == np.float32
     c = size // 2
     # The centre pixel faces the camera, the normal -z (sh9 render's
-    # default view looks towards +z): (1 - 2/3) * albedo.
-    np.testing.assert_allclose(img[c, c, :3], np.array([1.0, 0.5, 0.25]) / 3, rtol=1e-4)
+    # default view looks towards +z): (1 - 2/3) * albedo. Absolute 1e-4:
+    # the projection of the 128-row map is off by 3.4e-5 in E / pi there
+    # (as at +z, where the value is 5/3 and rtol 1e-4 held).
+    np.testing.assert_allclose(img[c, c, :3], np.array([1.0, 0.5, 0.25]) / 3, rtol=0, atol=1e-4)
     assert img[c, c, 3] == 1.0
     assert np.all(img[0, 0] == 0) and np.all(img[-1, -1] == 0)
     # Every pixel: albedo * E(n) / pi with the documented normal.
@@ -192,7 +194,7 @@ def test_render_sphere() -> None:
     assert np.all(img[~inside] == 0) and np.all(img[inside][:, 3] == 1)
     # Albedo: a number, an array, or None for the CLI's 0.8.
     grey = sh9.render_sphere(coeffs, size, albedo=0.5)
-    np.testing.assert_allclose(grey[c, c, :3], 0.5 / 3, rtol=1e-4)
+    np.testing.assert_allclose(grey[c, c, :3], 0.5 / 3, rtol=0, atol=1e-4)
     assert np.array_equal(sh9.render_sphere(coeffs, size, albedo=np.array([0.8, 0.8, 0.8])), sh9.render_sphere(coeffs, size))
 
 

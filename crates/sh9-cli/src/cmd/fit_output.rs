@@ -35,7 +35,7 @@ pub struct FitReport {
 
 fn frame_text(r: &FitReport) -> String {
     match &r.source {
-        Source::Sphere { .. } => "camera frame of the sphere image: x right, y up, +z towards the camera (sh9's probe frame when the camera looks along -z, as sh9 render's default camera does)".into(),
+        Source::Sphere { .. } => "sh9's probe frame as sh9 render's default camera sees it: x right and y up on the sphere image, +z the direction the camera looks (the ball's visible side faces -z; README, Rendering frame)".into(),
         Source::Buffer { space } => format!("the frame of the normal buffer ({space} space, as stated by --normals-space)"),
     }
 }
