@@ -39,7 +39,7 @@ pub const MAX_SIZE: usize = 8192;
 pub const MAX_TEXELS: usize = 1 << 25;
 /// Largest brute-force job without `--force`, in texel pairs of the direct
 /// kernel (`sh9::reference::cost_in_pairs`: output texels x input texels,
-/// or for a latlong input output texels x input rows x 256): 2^36 = 6.9e10,
+/// or for a latlong input output texels x input rows x 64): 2^36 = 6.9e10,
 /// on the order of 30 s on two cores (BENCHMARKS.md, section 2).
 pub const BRUTE_BUDGET: u128 = 1 << 36;
 

@@ -121,10 +121,12 @@ impl Source {
     }
 }
 
-/// Texel pairs one (normal, row) step of the latlong path costs, as
-/// measured: 30-100 ns per step against 0.4 ns per texel pair of the `f32`
-/// kernel (benchmarks/brute.sh, BENCHMARKS.md), rounded up to a power of two.
-pub const ROW_STEP_PAIRS: u128 = 256;
+/// Texel pairs one (normal, row) step of the latlong path costs: measured
+/// 23 ns of CPU per step (`sh9 irradiance --method brute --size 256` on a
+/// 1024x512 map, 131072 x 512 steps in 1.55 s user time, load 9-10) against
+/// 0.4 ns per texel pair of the `f32` kernel (BENCHMARKS.md, section 2):
+/// 58, rounded up to a power of two.
+pub const ROW_STEP_PAIRS: u128 = 64;
 
 /// The cost of the brute-force sum of an input in `layout` at `normals`
 /// normals, in texel pairs of the direct kernel: `normals x H x`
