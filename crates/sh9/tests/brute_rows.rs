@@ -1,9 +1,10 @@
-//! The latlong row-by-row brute force (`sh9::reference::arcs`) against the
-//! plain sum over every texel, written out here in `f64` from the layout's
+//! The row-by-row brute force (`sh9::reference::arcs` for latlong,
+//! `sh9::reference::segments` for cube layouts) against the plain sum over every texel, written out here in `f64` from the layout's
 //! texel directions and solid angles (not from the code under test).
 //!
-//! Tolerance: the module's rounding bound is about `6 W 2^-53 Phi`
-//! (`Phi = sum |L| dOmega`), 1e-13 Phi at the widths used here, and the
+//! Tolerance: the modules' rounding bounds are about `6 W 2^-53 Phi`
+//! (`Phi = sum |L| dOmega`) and `4 f 2^-53 Phi`, 1e-13 Phi at the widths
+//! used here, and the
 //! plain `f64` loop itself rounds by up to about `S 2^-53 Phi` (S <= 32768:
 //! 4e-12 Phi). So every case asserts `|E_rows - E_plain| <= 1e-11 Phi`, far
 //! inside the 1e-5 the issue asks for (the `f32` texel kernel's own bound is
@@ -83,36 +84,87 @@ fn test_normals(input_w: usize) -> Vec<[f64; 3]> {
 
 fn rows(img: &ImageView, l: &EnvLayout) -> Source {
     let s = Source::from_image(img, l).unwrap();
-    assert_eq!(s.path(), "latlong rows");
+    let want = if l.kind() == LayoutKind::LatLong {
+        "latlong rows"
+    } else {
+        "cube rows"
+    };
+    assert_eq!(s.path(), want);
     s
+}
+
+/// `f(direction)` at every texel centre of `l` (0 where it has none).
+fn field(l: &EnvLayout, f: impl Fn([f64; 3]) -> [f64; 3]) -> Vec<f32> {
+    let (w, h) = (l.width(), l.height());
+    let mut data = vec![0.0f32; 3 * w * h];
+    for y in 0..h {
+        for x in 0..w {
+            if let Some(d) = l.texel_direction(x, y) {
+                let v = f(d);
+                for ch in 0..3 {
+                    data[3 * (y * w + x) + ch] = v[ch] as f32;
+                }
+            }
+        }
+    }
+    data
+}
+
+/// A smooth positive field, a sharp one-sided lobe, and a signed field.
+fn analytic(d: [f64; 3]) -> [f64; 3] {
+    [
+        1.0 + 0.5 * d[1] + 0.25 * d[0] * d[2],
+        (8.0 * (dot(d, [0.6, 0.64, 0.48]) - 1.0)).exp(),
+        d[0] - 0.3 * d[1] * d[1],
+    ]
 }
 
 #[test]
 fn rows_match_the_plain_sum_on_analytic_lighting() {
     // A smooth positive field, a sharp one-sided lobe, and a signed field:
     // the arcs must agree whatever the sign of L.
-    let l = layout(LayoutKind::LatLong, 64);
-    let (w, h) = (l.width(), l.height());
-    let mut data = vec![0.0f32; 3 * w * h];
-    for y in 0..h {
-        for x in 0..w {
-            let d = l.texel_direction(x, y).unwrap();
-            let v = [
-                1.0 + 0.5 * d[1] + 0.25 * d[0] * d[2],
-                (8.0 * (dot(d, [0.6, 0.64, 0.48]) - 1.0)).exp(),
-                d[0] - 0.3 * d[1] * d[1],
-            ];
-            for ch in 0..3 {
-                data[3 * (y * w + x) + ch] = v[ch] as f32;
-            }
-        }
+    for (kind, size) in [
+        (LayoutKind::LatLong, 64),
+        (LayoutKind::VCross, 16),
+        (LayoutKind::HCross, 9),
+        (LayoutKind::Faces, 1),
+        (LayoutKind::Faces, 12),
+    ] {
+        let l = layout(kind, size);
+        let data = field(&l, analytic);
+        let img = ImageView::new(l.width(), l.height(), &data).unwrap();
+        let normals = test_normals(l.width());
+        let (want, phi) = plain(&img, &l, &normals);
+        let got = rows(&img, &l).irradiance_at(&normals);
+        let err = worst(&got, &want, phi);
+        assert!(err < 1e-11, "{kind:?} {size}: worst error {err:e} of Phi");
     }
-    let img = ImageView::new(w, h, &data).unwrap();
+}
+
+#[test]
+fn cube_rows_match_the_plain_sum_for_one_lit_texel_at_face_edges() {
+    // One texel lit per case, at the first and last column of a face row
+    // (the ends of a run), in the turned -Z face of a vertical cross too.
+    let l = layout(LayoutKind::VCross, 8);
+    let (w, h) = (l.width(), l.height());
     let normals = test_normals(w);
-    let (want, phi) = plain(&img, &l, &normals);
-    let got = rows(&img, &l).irradiance_at(&normals);
-    let err = worst(&got, &want, phi);
-    assert!(err < 1e-11, "worst error {err:e} of Phi");
+    for (x, y) in [
+        (8, 0),
+        (15, 7),
+        (0, 9),
+        (23, 12),
+        (8, 24),
+        (15, 31),
+        (12, 27),
+    ] {
+        let mut data = vec![0.0f32; 3 * w * h];
+        data[3 * (y * w + x)..3 * (y * w + x) + 3].copy_from_slice(&[1.0, 2.0, 3.0]);
+        let img = ImageView::new(w, h, &data).unwrap();
+        let (want, phi) = plain(&img, &l, &normals);
+        let got = rows(&img, &l).irradiance_at(&normals);
+        let err = worst(&got, &want, phi);
+        assert!(err < 1e-11, "texel ({x}, {y}): worst error {err:e} of Phi");
+    }
 }
 
 #[test]
@@ -139,9 +191,23 @@ fn rows_match_the_plain_sum_on_a_real_probe_for_every_output_layout() {
     let (img, l) =
         sh9_testkit::probes::small("polyhaven/royal_esplanade_1k.hdr", LayoutKind::LatLong, 8)
             .expect("the shared probe royal_esplanade_1k.hdr");
+    check_probe(&img, &l);
+}
+
+#[test]
+fn cube_rows_match_the_plain_sum_on_a_real_cross() {
+    // St Peter's cross reduced to 6 x 32^2 faces.
+    let (img, l) = sh9_testkit::probes::small("cross/stpeters_cross.hdr", LayoutKind::VCross, 8)
+        .expect("the shared probe stpeters_cross.hdr");
+    check_probe(&img, &l);
+}
+
+/// A real probe against the plain sum in three output layouts, and the
+/// f32 texel kernel within its bound.
+fn check_probe(img: &sh9_io::Image, l: &EnvLayout) {
     let view = ImageView::new(img.width, img.height, &img.data).unwrap();
-    let src = rows(&view, &l);
-    let plain_src = Source::texels(&view, &l).unwrap();
+    let src = rows(&view, l);
+    let plain_src = Source::texels(&view, l).unwrap();
     for (kind, size) in [
         (LayoutKind::LatLong, 16),
         (LayoutKind::VCross, 6),
@@ -149,14 +215,14 @@ fn rows_match_the_plain_sum_on_a_real_probe_for_every_output_layout() {
     ] {
         let out = layout(kind, size);
         let (idx, normals) = sh9::reference::map_normals(&out);
-        let (want, phi) = plain(&view, &l, &normals);
-        let map = reference_map(&view, &l, &out).unwrap();
+        let (want, phi) = plain(&view, l, &normals);
+        let map = reference_map(&view, l, &out).unwrap();
         let got: Vec<[f64; 3]> = idx.iter().map(|&i| map[i]).collect();
         assert_eq!(got, src.irradiance_at(&normals));
         let err = worst(&got, &want, phi);
         assert!(err < 1e-11, "{kind:?}: worst error {err:e} of Phi");
-        // Per normal, relative to E itself: every normal of this probe sees
-        // daylight (E >= 1e-3 Phi), so 1e-11 Phi is below 1e-8 of E.
+        // Per normal, relative to E itself: every normal of these probes
+        // sees light (E >= 1e-3 Phi), so 1e-11 Phi is below 1e-8 of E.
         for (g, p) in got.iter().zip(&want) {
             for ch in 0..3 {
                 assert!(p[ch] > 1e-3 * phi[ch], "{kind:?}: a dark normal {p:?}");
@@ -198,8 +264,8 @@ fn rows_report_progress_for_every_normal_and_can_cancel() {
 }
 
 #[test]
-fn other_layouts_take_the_texel_path() {
-    for kind in [LayoutKind::VCross, LayoutKind::Angular, LayoutKind::Faces] {
+fn disc_layouts_take_the_texel_path() {
+    for kind in [LayoutKind::Angular, LayoutKind::MirrorBall] {
         let l = layout(kind, 8);
         let data = vec![1.0f32; 3 * l.width() * l.height()];
         let img = ImageView::new(l.width(), l.height(), &data).unwrap();
@@ -209,12 +275,21 @@ fn other_layouts_take_the_texel_path() {
 
 #[test]
 fn cost_counts_rows_for_latlong_and_texels_otherwise() {
-    // Latlong 1024x512: 512 rows, ROW_STEP_PAIRS each; a 6x8^2 cross: 384
-    // texels (its 6 empty cells have no solid angle).
+    // Latlong 1024x512: 512 rows, ROW_STEP_PAIRS each; a cross of 8^2
+    // faces: 6 x 8 face rows, ROW_STEP_PAIRS each; a disc: its texels.
     let cost = sh9::reference::cost_in_pairs;
     assert_eq!(
         cost(&layout(LayoutKind::LatLong, 512), 10),
         10 * 512 * sh9::reference::ROW_STEP_PAIRS
     );
-    assert_eq!(cost(&layout(LayoutKind::VCross, 8), 10), 10 * 384);
+    assert_eq!(
+        cost(&layout(LayoutKind::VCross, 8), 10),
+        10 * 48 * sh9::reference::ROW_STEP_PAIRS
+    );
+    // An angular map of 8x8: the texels inside the disc.
+    let ang = layout(LayoutKind::Angular, 8);
+    let inside = (0..8 * 8)
+        .filter(|i| ang.texel_solid_angle(i % 8, i / 8) > 0.0)
+        .count() as u128;
+    assert_eq!(cost(&ang, 10), 10 * inside);
 }

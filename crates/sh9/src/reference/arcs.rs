@@ -35,6 +35,7 @@
 //! `L dOmega`. The texel-by-texel `f32` kernel's bound is 4e-6 Phi; this
 //! path is closer to the exact discrete sum than that one.
 
+use super::blocks::{self, RowSums};
 use super::Cancelled;
 use crate::image::ImageView;
 use crate::layout::LatLong;
@@ -43,9 +44,7 @@ use std::f64::consts::PI;
 /// Target texels per block of rows whose prefix sums are held at once:
 /// 2^15 texels x 72 bytes = 2.4 MB (L2-sized), so memory stays bounded for
 /// any map size while the cost of a block is spread over all normals.
-const BLOCK_TEXELS: usize = 1 << 15;
-/// Normals per parallel task within a block.
-const NORMALS_PER_TASK: usize = 64;
+pub(super) const BLOCK_TEXELS: usize = 1 << 15;
 
 /// One prefix entry: the sums over the columns before it of
 /// `[L_r, L_g, L_b, L_r cos phi, .., L_r sin phi, ..]`.
@@ -68,7 +67,7 @@ pub struct LatLongRows {
 
 /// A normal in the cylindrical form the rows need.
 #[derive(Clone, Copy)]
-struct Normal {
+pub(super) struct Normal {
     /// `sqrt(nx^2 + nz^2)`.
     rho: f64,
     ny: f64,
@@ -112,11 +111,6 @@ impl LatLongRows {
         self.rows.iter().map(|r| r.2).sum::<f64>() * self.w as f64
     }
 
-    /// Rows per block of prefix sums.
-    fn block_rows(&self) -> usize {
-        (BLOCK_TEXELS / self.w.max(1)).clamp(1, self.h.max(1))
-    }
-
     /// The prefix sums of row y: `W + 1` entries, the first zero.
     fn prefix(&self, y: usize, out: &mut Vec<Prefix>) {
         out.clear();
@@ -134,7 +128,7 @@ impl LatLongRows {
         }
     }
 
-    fn normal(&self, n: [f64; 3]) -> Normal {
+    fn prepare(&self, n: [f64; 3]) -> Normal {
         let rho = n[0].hypot(n[2]);
         let (sp, cp) = if rho > 0.0 {
             (n[0] / rho, n[2] / rho)
@@ -200,58 +194,27 @@ impl LatLongRows {
         normals: &[[f64; 3]],
         progress: &(dyn Fn(usize) -> bool + Sync),
     ) -> Result<Vec<[f64; 3]>, Cancelled> {
-        let pre: Vec<Normal> = normals.iter().map(|&n| self.normal(n)).collect();
-        let mut out = vec![[0.0; 3]; normals.len()];
-        let step = self.block_rows();
-        let mut reported = 0;
-        let mut tables: Vec<Vec<Prefix>> = Vec::new();
-        for y0 in (0..self.h).step_by(step) {
-            let y1 = (y0 + step).min(self.h);
-            tables.resize_with(y1 - y0, Vec::new);
-            self.build_block(y0, &mut tables[..y1 - y0]);
-            self.sum_block(y0, &tables[..y1 - y0], &pre, &mut out);
-            let done = normals.len() * y1 / self.h;
-            let more = progress(done - reported);
-            reported = done;
-            if !more && y1 < self.h {
-                return Err(Cancelled);
-            }
-        }
-        Ok(out)
+        blocks::irradiance(self, normals, progress)
     }
+}
 
-    fn build_block(&self, y0: usize, tables: &mut [Vec<Prefix>]) {
-        #[cfg(feature = "parallel")]
-        {
-            use rayon::prelude::*;
-            tables
-                .par_iter_mut()
-                .enumerate()
-                .for_each(|(i, t)| self.prefix(y0 + i, t));
-        }
-        #[cfg(not(feature = "parallel"))]
-        for (i, t) in tables.iter_mut().enumerate() {
-            self.prefix(y0 + i, t);
-        }
+impl RowSums for LatLongRows {
+    type Normal = Normal;
+    type Table = Vec<Prefix>;
+    fn rows(&self) -> usize {
+        self.h
     }
-
-    fn sum_block(&self, y0: usize, tables: &[Vec<Prefix>], pre: &[Normal], out: &mut [[f64; 3]]) {
-        let run = |ns: &[Normal], es: &mut [[f64; 3]]| {
-            for (n, e) in ns.iter().zip(es.iter_mut()) {
-                for (i, p) in tables.iter().enumerate() {
-                    self.add_row(y0 + i, p, n, e);
-                }
-            }
-        };
-        #[cfg(feature = "parallel")]
-        {
-            use rayon::prelude::*;
-            pre.par_chunks(NORMALS_PER_TASK)
-                .zip(out.par_chunks_mut(NORMALS_PER_TASK))
-                .for_each(|(ns, es)| run(ns, es));
-        }
-        #[cfg(not(feature = "parallel"))]
-        run(pre, out);
+    fn block_rows(&self) -> usize {
+        (BLOCK_TEXELS / self.w.max(1)).clamp(1, self.h.max(1))
+    }
+    fn normal(&self, n: [f64; 3]) -> Normal {
+        self.prepare(n)
+    }
+    fn build(&self, y: usize, t: &mut Vec<Prefix>) {
+        self.prefix(y, t)
+    }
+    fn add(&self, y: usize, t: &Vec<Prefix>, n: &Normal, e: &mut [f64; 3]) {
+        self.add_row(y, t, n, e)
     }
 }
 

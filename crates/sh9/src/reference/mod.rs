@@ -13,14 +13,22 @@
 //! - **latlong input** ([`arcs`]): each input row's part of the sum is three
 //!   range sums over one arc of columns, O(1) per (normal, row) from prefix
 //!   sums in `f64`; cost O(T H) for T normals and H rows, any output layout.
-//! - **every other input layout** (cube crosses and faces, angular, mirror
-//!   ball: rows without one polar angle) ([`texels`]): the direct sum over
-//!   the texels, vectorised in `f32` lanes, cost O(T S) for S texels.
+//! - **cube input** (vertical and horizontal crosses, stacked faces)
+//!   ([`segments`]): along one image row inside one face the texel's
+//!   face-plane point is affine in the column, so the lit texels are one run
+//!   and its part is two range sums, O(1) per (normal, face row); cost
+//!   O(T 6f) for faces of f x f.
+//! - **disc layouts** (angular, mirror ball: no such structure along a row)
+//!   ([`texels`]): the direct sum over the texels, vectorised in `f32`
+//!   lanes, cost O(T S) for S texels.
 
 pub mod arcs;
+mod blocks;
+pub mod segments;
 pub mod texels;
 
 pub use arcs::LatLongRows;
+pub use segments::CubeSegments;
 pub use texels::{
     irradiance_at, irradiance_at_f64, irradiance_at_with, Chunk, Real, Texels, CHUNKS_PER_BLOCK,
     LANES, NORMALS_PER_TASK,
@@ -48,7 +56,9 @@ impl std::error::Error for Cancelled {}
 pub enum Source {
     /// A latlong input: row by row ([`arcs`]).
     LatLong(LatLongRows),
-    /// Any other layout: texel by texel ([`texels`]).
+    /// A cube input: face row by face row ([`segments`]).
+    Cube(CubeSegments),
+    /// A disc layout: texel by texel ([`texels`]).
     Texels(Texels<f32>),
 }
 
@@ -61,6 +71,7 @@ impl Source {
         Error::check_image_layout(img, layout)?;
         Ok(match layout {
             EnvLayout::LatLong(l) => Source::LatLong(LatLongRows::new(img, l)),
+            EnvLayout::Cube(c) => Source::Cube(CubeSegments::new(img, c)),
             _ => Source::Texels(Texels::from_image(img, layout)?),
         })
     }
@@ -78,6 +89,7 @@ impl Source {
     pub fn len(&self) -> usize {
         match self {
             Source::LatLong(r) => r.len(),
+            Source::Cube(c) => c.len(),
             Source::Texels(t) => t.len(),
         }
     }
@@ -87,10 +99,12 @@ impl Source {
         self.len() == 0
     }
 
-    /// The path's name, as outputs report it: `"latlong rows"` or `"texels"`.
+    /// The path's name, as outputs report it: `"latlong rows"`, `"cube
+    /// rows"` or `"texels"`.
     pub fn path(&self) -> &'static str {
         match self {
             Source::LatLong(_) => "latlong rows",
+            Source::Cube(_) => "cube rows",
             Source::Texels(_) => "texels",
         }
     }
@@ -108,6 +122,7 @@ impl Source {
     ) -> Result<Vec<[f64; 3]>, Cancelled> {
         match self {
             Source::LatLong(r) => r.irradiance_at_with(normals, progress),
+            Source::Cube(c) => c.irradiance_at_with(normals, progress),
             Source::Texels(t) => irradiance_at_with(t, normals, progress),
         }
     }
@@ -121,7 +136,8 @@ impl Source {
     }
 }
 
-/// Texel pairs one (normal, row) step of the latlong path costs: measured
+/// Texel pairs one (normal, row) step of the latlong path (or one (normal,
+/// face row) step of the cube path, which has no `acos`) costs: measured
 /// 23 ns of CPU per step (`sh9 irradiance --method brute --size 256` on a
 /// 1024x512 map, 131072 x 512 steps in 1.55 s user time, load 9-10) against
 /// 0.4 ns per texel pair of the `f32` kernel (BENCHMARKS.md, section 2):
@@ -129,13 +145,15 @@ impl Source {
 pub const ROW_STEP_PAIRS: u128 = 64;
 
 /// The cost of the brute-force sum of an input in `layout` at `normals`
-/// normals, in texel pairs of the direct kernel: `normals x H x`
-/// [`ROW_STEP_PAIRS`] for a latlong input (the path [`Source::from_image`]
-/// takes), `normals x S` otherwise (S: texels with a solid angle). For
-/// limits on a job's size.
+/// normals, in texel pairs of the direct kernel, on the path
+/// [`Source::from_image`] takes: `normals x H x` [`ROW_STEP_PAIRS`] for a
+/// latlong input of H rows, `normals x 6f x` [`ROW_STEP_PAIRS`] for a cube
+/// of f x f faces, `normals x S` otherwise (S: texels with a solid angle).
+/// For limits on a job's size.
 pub fn cost_in_pairs(layout: &EnvLayout, normals: usize) -> u128 {
     let per_normal = match layout {
         EnvLayout::LatLong(l) => l.height() as u128 * ROW_STEP_PAIRS,
+        EnvLayout::Cube(c) => 6 * c.face_size() as u128 * ROW_STEP_PAIRS,
         _ => {
             let mut s = 0u128;
             for y in 0..layout.height() {
