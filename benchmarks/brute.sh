@@ -7,7 +7,8 @@
 # with OpenBLAS on its default threads and on one thread (the better median
 # is the baseline). numpy sums half or a quarter of the output rows and its time
 # is scaled to the whole map (its cost is linear in the normals); one full
-# 64x32 run checks that scaling. Also sh9's texel-by-texel path (a cross).
+# 64x32 run checks that scaling. Also sh9's other two paths: a cross (face
+# rows) and an angular map (texel by texel).
 # Usage: bash benchmarks/brute.sh   (RUNS=N; needs .venv with numpy; prints Markdown)
 source "$(dirname "$0")/common.sh"
 RUNS="${RUNS:-5}"
@@ -36,6 +37,7 @@ for _ in $(seq "$RUNS"); do
         OPENBLAS_NUM_THREADS=1 numpy_run "np1_$1" "$WORK/$2.pfm" "$3" --rows "$4"
     done
     time_cmd sh9_cross "$SH9" irradiance "$WORK/cross.pfm" --method brute --size 32 -o "$WORK/x.pfm"
+    time_cmd sh9_ang "$SH9" irradiance "$SHARED/probes/angular/grace_probe.hdr" --method brute --size 32 -o "$WORK/g.pfm"
 done
 # numpy's full 64x32 run against its scaled time.
 OPENBLAS_NUM_THREADS=1 "$PY" "$NP" "$WORK/in1k.pfm" 32 > "$WORK/full.json"
@@ -74,7 +76,9 @@ $(row b "128x64 from 1024x512")
 $(row c "64x32 from 2048x1024")
 $(row d "128x64 from 2048x1024")
 
-The texel-by-texel path (every layout but latlong), for comparison:
-\`sh9 irradiance cross.pfm --method brute --size 32\` on \`grace_cross.hdr\`
-resampled to 768x1024 (6 x 256^2 texels) to 64x32: $(stats sh9_cross) ms (min, median).
+sh9's other exact paths, 64x32 outputs, whole process (min, median):
+a cube input summed face row by face row (\`sh9::reference::segments\`),
+\`grace_cross.hdr\` resampled to 768x1024 (6 x 256^2 texels): $(stats sh9_cross) ms;
+a disc layout summed texel by texel (\`sh9::reference::texels\`),
+\`grace_probe.hdr\` (angular, 1000x1000, 785k texels in the disc): $(stats sh9_ang) ms.
 MD

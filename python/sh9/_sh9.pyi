@@ -220,11 +220,11 @@ def reference_irradiance(image: _Array, layout: Optional[str], normals: _Array, 
     """Irradiance by brute force: for each normal n, the sum over every texel t
     of the map of ``L(t) max(n . l_t, 0) dOmega_t`` (texel-centre direction
     ``l_t``, exact texel solid angle), ``sh9::reference``: the ground truth
-    that ``irradiance(project(image), normals)`` approximates. A latlong map
-    is summed row by row, O(T H) for T normals and H rows (each row's part
-    is three prefix-sum differences over one arc of columns, in float64:
-    rounding below about 1e-11 of ``sum |L| dOmega``); other layouts texel by
-    texel, O(T S) for S texels (about 0.5 ns per pair and core).
+    that ``irradiance(project(image), normals)`` approximates. Latlong and
+    cube maps are summed row by row, O(T H) for T normals and H rows (each
+    row's part is a few prefix-sum differences over one run of columns, in
+    float64: rounding below about 1e-11 of ``sum |L| dOmega``); disc layouts
+    texel by texel, O(T S) for S texels (about 0.5 ns per pair and core).
 
     ``image``: ``(H, W, 3)`` linear RGB (as for ``project``: float32 read in
     place, float64/float16 converted; NaN/Inf refused unless
