@@ -5,7 +5,7 @@
 //!
 //! ## Why a face row is two range sums
 //! Along one image row inside one face, the texel centres are `D_k / |D_k|`
-//! with `D_k` the face-plane point of column k ([`crate::layout::cube`]:
+//! with `D_k` the face-plane point of column k ([`crate::layout::CubeLayout`]:
 //! one coordinate +-1, one fixed by the row, one `s_k = (2k+1)/f - 1`, or
 //! reversed in the turned -Z face of a vertical cross): `D_k = P + k Q` is
 //! affine in k. The texel's term is `L_k max(0, n . D_k) g_k` with
