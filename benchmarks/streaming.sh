@@ -64,8 +64,8 @@ read of the file (\`std::fs::read\`), the streaming load with the rows
 dropped (decode alone, with the pixel policy), the streamed projection
 alone (a 64-row block fed at every row, no decode), and decode + project
 (what \`sh9 coeffs\` runs: decoding on one thread, projecting on the
-others). Goal: ratio at most 1.3. The last column is the bound the two
-threads reach on an idle machine when neither waits for the other:
+others). Goal: ratio at most 1.3. The last column is the ratio if the
+two overlapped fully (each on a core of its own, neither waiting):
 
 $TABLE
 MD

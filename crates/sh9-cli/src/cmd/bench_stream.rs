@@ -47,7 +47,7 @@ pub fn resample(files: &[PathBuf], (w, h): (usize, usize), out: &Path) -> Result
 /// run on two threads, so on an idle machine the last tends to
 /// max(decode, projection): the bound column.
 pub fn table(files: &[PathBuf], repeats: usize) -> Result<()> {
-    println!("| file | size | streamed | read ms | decode alone ms | project alone ms | decode + project ms | ratio | bound max(decode, project)/decode |");
+    println!("| file | size | streamed | read ms | decode alone ms | project alone ms | decode + project ms | ratio | full overlap max(decode, project)/decode |");
     println!("|---|---|---|---|---|---|---|---|---|");
     let opts = LoadOptions {
         limits: sh9_io::Limits {

@@ -14,6 +14,12 @@ use crate::{Format, IoError};
 /// 16-row blocks: 12.6 MB of f32 for a 16384-wide map).
 pub const STREAM_ROWS: usize = 64;
 
+/// Decoded blocks queued for the consumer. A deeper queue (6) gave no
+/// measurable gain under load (the niced process gets a fixed share of the
+/// cores, so the two threads cannot overlap there) and doubled the peak of
+/// a 16k map (59 -> 110 MB).
+const QUEUE: usize = 2;
+
 /// What [`stream_env`] loaded (the rows went to the consumer).
 #[derive(Clone, Debug)]
 pub struct StreamedEnv {
@@ -139,10 +145,10 @@ fn stream_rows(
     // Decoding and the policy run on their own thread, a block or two
     // ahead of the consumer (the projection), so the two overlap; the
     // consumer sends each block back to be decoded into again (no fresh
-    // allocation, zeroing or page faults per block). At most four blocks
-    // are alive (one decoding, two queued, one consumed); an error ends
-    // the stream.
-    let (send, recv) = std::sync::mpsc::sync_channel::<Result<(usize, Vec<f32>), IoError>>(2);
+    // allocation, zeroing or page faults per block). At most QUEUE + 2
+    // blocks are alive (one decoding, QUEUE queued, one consumed); an
+    // error ends the stream.
+    let (send, recv) = std::sync::mpsc::sync_channel::<Result<(usize, Vec<f32>), IoError>>(QUEUE);
     let (give_back, take_back) = std::sync::mpsc::channel::<Vec<f32>>();
     let finished = std::thread::scope(|scope| {
         let clean = src.clean();
