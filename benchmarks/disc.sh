@@ -30,9 +30,11 @@ done
 AFTER=$(load_avg)
 # In process: the angular layout's table build and the projection alone
 # (sh9 bench, medians of 5, 1 and 2 threads; it also times other layouts).
+# A baseline binary's columns may differ from this one's (its own header).
 INPROC=$("$SH9" bench --threads 1,2 --repeats 5)
 HEAD=$(grep -E '^\| map' <<<"$INPROC" || true)
 ROWS=$(grep -E '^\| angular' <<<"$INPROC" || true)
+SEP=$(awk -F'|' '{s = "|"; for (i = 2; i < NF; i++) s = s "---|"; print s}' <<<"$HEAD")
 [ -n "${SH9_BASE:-}" ] && INBASE=$("$SH9_BASE" bench --threads 1,2 --repeats 5 | grep -E '^\| angular' | sed 's/^| angular/| baseline angular/' || true)
 cat <<MD
 ### Disc layouts against latlong (issue 12 item 2)
@@ -54,7 +56,7 @@ In process (\`sh9 bench\`, synthetic 1000x1000 angular map, medians of 5;
 "layout build" is the solid-angle and direction tables):
 
 $HEAD
-|---|---|---|---|---|---|---|
+$SEP
 $ROWS
 ${INBASE:-}
 MD
