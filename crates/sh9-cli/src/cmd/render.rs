@@ -332,6 +332,47 @@ pub fn run(a: RenderArgs) -> Result<()> {
         .filter_map(|p| p.as_deref())
         .collect();
     crate::input::refuse_output_onto(&output, &inputs)?;
+    check_view_args(&a)?;
+
+    let schedule = match a.anim.frames {
+        Some(n) => Some(crate::cmd::render_anim::Schedule::new(&a.anim, n)?),
+        None => None,
+    };
+    let lit = prepare_lighting(&a)?;
+    let background = background_of(&a, environment_map(&lit)?)?;
+    let scene = scene_of(&a, &output)?;
+
+    let gpu = Gpu::new(&GpuOptions {
+        adapter: adapter_choice(&a.adapter),
+        backends: None,
+    })
+    .map_err(runtime)?;
+    let adapter = gpu.info.clone();
+    let renderer = Renderer::new(gpu).map_err(runtime)?;
+    let uploaded = renderer.upload(&scene).map_err(runtime)?;
+
+    let mut s = settings(&a, &lit, background, kind);
+    if let (Some(schedule), Some(env)) = (&schedule, &lit.env) {
+        let n = crate::cmd::render_anim::run(schedule, &renderer, &uploaded, &mut s, env, &output)?;
+        eprintln!("wrote {n} frames {} on {adapter}", output.display());
+        return Ok(());
+    }
+    let img = renderer.render(&uploaded, &s).map_err(runtime)?;
+    img.save(&output).map_err(runtime)?;
+    eprintln!(
+        "wrote {} ({}x{}, {} triangles) on {}",
+        output.display(),
+        a.size.0,
+        a.size.1,
+        uploaded.triangles,
+        adapter
+    );
+    Ok(())
+}
+
+/// The camera, exposure and background flags, checked before any work
+/// (exit 2).
+fn check_view_args(a: &RenderArgs) -> Result<()> {
     for (flag, v) in [
         ("--yaw", a.yaw),
         ("--pitch", a.pitch),
@@ -370,37 +411,43 @@ pub fn run(a: RenderArgs) -> Result<()> {
             Background::parse(b, None).map_err(background_usage)?;
         }
     }
+    Ok(())
+}
 
-    let schedule = match a.anim.frames {
-        Some(n) => Some(crate::cmd::render_anim::Schedule::new(&a.anim, n)?),
-        None => None,
+/// The loaded environment as the renderer's map (its warnings printed), if
+/// there is one.
+fn environment_map(lit: &Prepared) -> Result<Option<Arc<EnvMap>>> {
+    let Some(e) = &lit.env else {
+        return Ok(None);
     };
-    let lit = prepare_lighting(&a)?;
-    let env_map = match &lit.env {
-        Some(e) => {
-            for w in &e.warnings {
-                eprintln!("warning: {w}");
-            }
-            Some(Arc::new(
-                EnvMap::new(
-                    e.image.data.clone(),
-                    e.image.width,
-                    e.image.height,
-                    e.layout.clone(),
-                )
-                .map_err(runtime)?,
-            ))
-        }
-        None => None,
-    };
-    let background = match &a.background {
-        Some(b) => Background::parse(b, env_map.clone()).map_err(background_usage)?,
-        None => match &env_map {
-            Some(e) => Background::Environment(e.clone()),
+    for w in &e.warnings {
+        eprintln!("warning: {w}");
+    }
+    let map = EnvMap::new(
+        e.image.data.clone(),
+        e.image.width,
+        e.image.height,
+        e.layout.clone(),
+    )
+    .map_err(runtime)?;
+    Ok(Some(Arc::new(map)))
+}
+
+/// `--background`, or its default: the environment when there is one,
+/// else grey.
+fn background_of(a: &RenderArgs, env_map: Option<Arc<EnvMap>>) -> Result<Background> {
+    Ok(match &a.background {
+        Some(b) => Background::parse(b, env_map).map_err(background_usage)?,
+        None => match env_map {
+            Some(e) => Background::Environment(e),
             None => Background::Color([0x40, 0x40, 0x40]),
         },
-    };
+    })
+}
 
+/// The mesh (its warnings printed, -o onto one of its textures refused) or
+/// the built-in shape.
+fn scene_of(a: &RenderArgs, output: &Path) -> Result<sh9_render::Scene> {
     let scene = match &a.mesh {
         Some(p) => sh9_render::load_scene_with(p, a.texture.as_deref(), &a.mesh_limits.limits())
             .map_err(super::mesh_args::mesh_error)?,
@@ -415,18 +462,19 @@ pub fn run(a: RenderArgs) -> Result<()> {
         let dir = m.parent().unwrap_or(Path::new("."));
         let textures: Vec<PathBuf> = scene.textures.iter().map(|t| dir.join(&t.name)).collect();
         let refs: Vec<&Path> = textures.iter().map(PathBuf::as_path).collect();
-        crate::input::refuse_output_onto(&output, &refs)?;
+        crate::input::refuse_output_onto(output, &refs)?;
     }
+    Ok(scene)
+}
 
-    let gpu = Gpu::new(&GpuOptions {
-        adapter: adapter_choice(&a.adapter),
-        backends: None,
-    })
-    .map_err(runtime)?;
-    let adapter = gpu.info.clone();
-    let renderer = Renderer::new(gpu).map_err(runtime)?;
-    let uploaded = renderer.upload(&scene).map_err(runtime)?;
-
+/// The image's settings from the flags: size, lighting (rotated by
+/// --rotate-env), camera, background, exposure, tone map, output kind.
+fn settings(
+    a: &RenderArgs,
+    lit: &Prepared,
+    background: Background,
+    kind: sh9_render::OutputKind,
+) -> RenderSettings {
     let mut s = RenderSettings::new(
         a.size.0,
         a.size.1,
@@ -443,22 +491,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
     s.exposure = sh9_render::tonemap::exposure_from_ev(a.exposure as f32);
     s.tonemap = a.tonemap;
     s.output = kind;
-    if let (Some(schedule), Some(env)) = (&schedule, &lit.env) {
-        let n = crate::cmd::render_anim::run(schedule, &renderer, &uploaded, &mut s, env, &output)?;
-        eprintln!("wrote {n} frames {} on {adapter}", output.display());
-        return Ok(());
-    }
-    let img = renderer.render(&uploaded, &s).map_err(runtime)?;
-    img.save(&output).map_err(runtime)?;
-    eprintln!(
-        "wrote {} ({}x{}, {} triangles) on {}",
-        output.display(),
-        a.size.0,
-        a.size.1,
-        uploaded.triangles,
-        adapter
-    );
-    Ok(())
+    s
 }
 
 /// Renders one image with the given coefficients on an open renderer: what
