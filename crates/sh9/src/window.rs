@@ -252,6 +252,61 @@ pub fn auto_best(c: &ShCoeffs, families: &[Window]) -> Result<(Window, AutoWindo
     choose_family(families, |f| auto(c, f), |a| a.change.max_abs_diff)
 }
 
+/// What [`Windowing::auto_windowed`] chose: the family, the cutoff (`None`
+/// when E(n) >= 0 already and no window was applied), the coefficients and
+/// how much E changed.
+#[derive(Clone, Debug)]
+pub struct AutoChoice<T> {
+    /// The family chosen.
+    pub family: Window,
+    /// The cutoff chosen, `None` when none was needed.
+    pub cutoff: Option<f64>,
+    /// The windowed coefficients (the input when `cutoff` is `None`).
+    pub coeffs: T,
+    /// How much the window changed E.
+    pub change: Change,
+}
+
+/// One windowing interface over the nine coefficients ([`ShCoeffs`], this
+/// module) and any number of bands ([`crate::sh::ShN`],
+/// [`crate::sh::window`]), so that a front end applies a window, measures
+/// it and chooses one automatically with one code path.
+pub trait Windowing: Sized {
+    /// The smallest minimum of E(n) over the three channels (exact for the
+    /// nine coefficients; for N bands as [`crate::sh::window::min_irradiance`]).
+    fn worst_min_irradiance(&self) -> f64;
+    /// The coefficients with `window` at `cutoff` ([`apply`]).
+    fn windowed(&self, window: Window, cutoff: f64) -> Self;
+    /// How much E changed from `before` to `self` ([`change`]).
+    fn change_from(&self, before: &Self) -> Change;
+    /// The automatic window ([`auto_best`]) over `families`.
+    ///
+    /// # Errors
+    /// As [`auto_best`].
+    fn auto_windowed(&self, families: &[Window]) -> Result<AutoChoice<Self>, Error>;
+}
+
+impl Windowing for ShCoeffs {
+    fn worst_min_irradiance(&self) -> f64 {
+        worst_min(self)
+    }
+    fn windowed(&self, window: Window, cutoff: f64) -> Self {
+        apply(self, window, cutoff)
+    }
+    fn change_from(&self, before: &Self) -> Change {
+        change(before, self)
+    }
+    fn auto_windowed(&self, families: &[Window]) -> Result<AutoChoice<Self>, Error> {
+        let (family, a) = auto_best(self, families)?;
+        Ok(AutoChoice {
+            family,
+            cutoff: a.cutoff,
+            coeffs: a.coeffs,
+            change: a.change,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -9,7 +9,7 @@ use serde_json::{json, Map, Value};
 use sh9::ringing::min_irradiance;
 use sh9::sh::window::{self as shw, MinE};
 use sh9::sh::ShN;
-use sh9::window::{self, Window};
+use sh9::window::{self, Window, Windowing};
 use sh9::{Frame, ShCoeffs};
 use sh9_export::Format;
 use std::path::PathBuf;
@@ -232,35 +232,7 @@ pub fn shape(c: &ShCoeffs, a: &ShapeArgs) -> Result<(ShCoeffs, Shaping)> {
         out = sh9::rotation::rotate(&out, &r);
         sh.notes.push(note);
     }
-    if let Some(ask) = window_ask(a)? {
-        let before = out;
-        let min_before = min_nine(&before).worst();
-        let report = match ask {
-            WindowAsk::Fixed(f, cut) => {
-                out = window::apply(&before, f, cut);
-                WindowReport {
-                    family: f,
-                    cutoff: Some(cut),
-                    auto: false,
-                    change: window::change(&before, &out),
-                    min_before,
-                }
-            }
-            WindowAsk::Auto(families) => {
-                let (f, r) = window::auto_best(&before, &families).map_err(CliError::runtime)?;
-                out = r.coeffs;
-                WindowReport {
-                    family: f,
-                    cutoff: r.cutoff,
-                    auto: true,
-                    change: r.change,
-                    min_before,
-                }
-            }
-        };
-        sh.notes.push(window_note(&report));
-        sh.window = Some(report);
-    }
+    let out = apply_window(out, a, &mut sh)?;
     Ok((out, sh))
 }
 
@@ -279,36 +251,45 @@ pub fn shape_bands(c: &ShN, a: &ShapeArgs) -> Result<(ShN, Shaping)> {
         out = sh9::sh::rotate::rotate(&out, &r);
         sh.notes.push(note);
     }
-    if let Some(ask) = window_ask(a)? {
-        let before = out.clone();
-        let min_before = shw::min_irradiance(&before).worst();
-        let report = match ask {
-            WindowAsk::Fixed(f, cut) => {
-                out = shw::apply(&before, f, cut);
-                WindowReport {
-                    family: f,
-                    cutoff: Some(cut),
-                    auto: false,
-                    change: shw::change(&before, &out),
-                    min_before,
-                }
-            }
-            WindowAsk::Auto(families) => {
-                let (f, r) = shw::auto_best(&before, &families).map_err(CliError::runtime)?;
-                out = r.coeffs;
-                WindowReport {
-                    family: f,
-                    cutoff: r.cutoff,
-                    auto: true,
-                    change: r.change,
-                    min_before,
-                }
-            }
-        };
-        sh.notes.push(window_note(&report));
-        sh.window = Some(report);
-    }
+    let out = apply_window(out, a, &mut sh)?;
     Ok((out, sh))
+}
+
+/// The window the flags ask for, on nine coefficients or N bands alike
+/// (`sh9::window::Windowing`), with its report and note in `sh`.
+fn apply_window<T: Windowing>(before: T, a: &ShapeArgs, sh: &mut Shaping) -> Result<T> {
+    let Some(ask) = window_ask(a)? else {
+        return Ok(before);
+    };
+    let min_before = before.worst_min_irradiance();
+    let (out, report) = match ask {
+        WindowAsk::Fixed(f, cut) => {
+            let out = before.windowed(f, cut);
+            let change = out.change_from(&before);
+            let report = WindowReport {
+                family: f,
+                cutoff: Some(cut),
+                auto: false,
+                change,
+                min_before,
+            };
+            (out, report)
+        }
+        WindowAsk::Auto(families) => {
+            let r = before.auto_windowed(&families).map_err(CliError::runtime)?;
+            let report = WindowReport {
+                family: r.family,
+                cutoff: r.cutoff,
+                auto: true,
+                change: r.change,
+                min_before,
+            };
+            (r.coeffs, report)
+        }
+    };
+    sh.notes.push(window_note(&report));
+    sh.window = Some(report);
+    Ok(out)
 }
 
 /// `min_irradiance` of a document; `bands` says which E it is the minimum of.

@@ -262,3 +262,24 @@ pub fn auto(c: &ShN, family: Window) -> Result<AutoWindowN, Error> {
 pub fn auto_best(c: &ShN, families: &[Window]) -> Result<(Window, AutoWindowN), Error> {
     window::choose_family(families, |f| auto(c, f), |a| a.change.max_abs_diff)
 }
+
+impl window::Windowing for ShN {
+    fn worst_min_irradiance(&self) -> f64 {
+        min_irradiance(self).worst()
+    }
+    fn windowed(&self, w: Window, cutoff: f64) -> Self {
+        apply(self, w, cutoff)
+    }
+    fn change_from(&self, before: &Self) -> Change {
+        change(before, self)
+    }
+    fn auto_windowed(&self, families: &[Window]) -> Result<window::AutoChoice<Self>, Error> {
+        let (family, a) = auto_best(self, families)?;
+        Ok(window::AutoChoice {
+            family,
+            cutoff: a.cutoff,
+            coeffs: a.coeffs,
+            change: a.change,
+        })
+    }
+}
