@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
 # Issue 12 item 6: `sh9 coeffs --jsonl` over a folder of a few hundred 1k
-# maps (links to the six Poly Haven 1k maps), on one thread and on two
-# (RAYON_NUM_THREADS), interleaved, with the peak memory. Goal on an idle
-# machine: two threads at least 1.8x faster than one.
+# maps (links to the six Poly Haven 1k maps), on one thread and on two,
+# interleaved, with the peak memory and the CPU time per map. Goal on an
+# idle machine: two threads at least 1.8x faster than one.
+#
+# "One thread" is measured two ways: RAYON_NUM_THREADS=1 alone (sh9 still
+# decodes each Radiance file on a thread of its own, a block ahead of the
+# projection, so that run can use more than one core), and pinned to one
+# core with taskset (RAYON_NUM_THREADS=1, `taskset -c 0`) against two
+# (`taskset -c 0,1`): the throughput of one core against two. The CPU
+# time (user + sys) per map does not depend on the load, so it shows what
+# running on two threads costs in extra work.
 # Usage: bash benchmarks/batch.sh   (COPIES=N maps, RUNS=N; prints Markdown)
 source "$(dirname "$0")/common.sh"
 COPIES="${COPIES:-240}"
@@ -17,25 +25,54 @@ while [ "$i" -lt "$COPIES" ]; do
         i=$((i + 1))
     done
 done
+
+# timed LABEL CMD...: wall time to $WORK/LABEL.t, user + sys to LABEL.c,
+# peak RSS (KB) to LABEL.m.
+timed() {
+    local label="$1"; shift
+    /usr/bin/time -f '%e %U %S %M' -o "$WORK/time.out" "$@" > /dev/null 2>&1
+    read -r wall user sys rss < "$WORK/time.out"
+    echo "$wall" >> "$WORK/$label.t"
+    echo "$user + $sys" | bc -l >> "$WORK/$label.c"
+    echo "$rss" >> "$WORK/$label.m"
+}
+cpu_ms_per_map() { sort -g "$WORK/$1.c" | awk -v n="$COPIES" '{v[NR]=$1} END {printf "%.2f", v[int((NR+1)/2)]*1000/n}'; }
+peak_mb() { sort -g "$WORK/$1.m" | tail -1 | awk '{printf "%d", $1/1024}'; }
+PIN=0
+if command -v taskset > /dev/null && [ "$(nproc)" -ge 2 ]; then PIN=1; fi
+
 BEFORE=$(load_avg)
 for _ in $(seq "$RUNS"); do
-    time_cmd t1 env RAYON_NUM_THREADS=1 "$SH9" coeffs --jsonl "$WORK/maps"
-    time_cmd t2 env RAYON_NUM_THREADS=2 "$SH9" coeffs --jsonl "$WORK/maps"
+    timed t1 env RAYON_NUM_THREADS=1 "$SH9" coeffs --jsonl "$WORK/maps"
+    timed t2 env RAYON_NUM_THREADS=2 "$SH9" coeffs --jsonl "$WORK/maps"
+    if [ "$PIN" = 1 ]; then
+        timed p1 taskset -c 0 env RAYON_NUM_THREADS=1 "$SH9" coeffs --jsonl "$WORK/maps"
+        timed p2 taskset -c 0,1 env RAYON_NUM_THREADS=2 "$SH9" coeffs --jsonl "$WORK/maps"
+    fi
 done
-RSS1=$(env RAYON_NUM_THREADS=1 /usr/bin/time -f '%M' "$SH9" coeffs --jsonl "$WORK/maps" 2>&1 >/dev/null | tail -1)
-RSS2=$(env RAYON_NUM_THREADS=2 /usr/bin/time -f '%M' "$SH9" coeffs --jsonl "$WORK/maps" 2>&1 >/dev/null | tail -1)
 AFTER=$(load_avg)
+row() {
+    local label="$1" what="$2"
+    echo "| $what | $(stats "$label") | $(stats "$label" | awk -v n="$COPIES" '{printf "%.0f", n/($2/1000)}') | $(cpu_ms_per_map "$label") | $(peak_mb "$label") |"
+}
 cat <<MD
 ### Batch throughput: \`--jsonl\` over $COPIES 1k maps (issue 12 item 6)
 
 \`bash benchmarks/batch.sh\` ($(machine); load average $BEFORE before,
-$AFTER after; $RUNS interleaved runs each). $COPIES links to the six Poly
-Haven 1k maps in \`../shared/probes/polyhaven\`.
+$AFTER after; $RUNS interleaved runs of each line). $COPIES links to the six
+Poly Haven 1k maps in \`../shared/probes/polyhaven\`.
 
-| threads | ms (min, median) | maps/s (median) | peak memory MB |
-|---|---|---|---|
-| 1 | $(stats t1) | $(stats t1 | awk -v n="$COPIES" '{printf "%.0f", n/($2/1000)}') | $((RSS1 / 1024)) |
-| 2 | $(stats t2) | $(stats t2 | awk -v n="$COPIES" '{printf "%.0f", n/($2/1000)}') | $((RSS2 / 1024)) |
-
-Speed-up on two threads: $(ratio t1 t2) (goal on an idle machine: 1.8).
+| run | wall ms (min, median) | maps/s (median) | CPU ms per map (median) | peak memory MB |
+|---|---|---|---|---|
+$(row t1 "RAYON_NUM_THREADS=1")
+$(row t2 "RAYON_NUM_THREADS=2")
 MD
+if [ "$PIN" = 1 ]; then
+    row p1 "one core: taskset -c 0, RAYON_NUM_THREADS=1"
+    row p2 "two cores: taskset -c 0,1, RAYON_NUM_THREADS=2"
+fi
+echo
+echo "Speed-up on two threads: $(ratio t1 t2) (goal on an idle machine: 1.8)."
+if [ "$PIN" = 1 ]; then
+    echo "Two cores against one (pinned): $(ratio p1 p2)."
+fi

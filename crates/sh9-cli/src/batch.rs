@@ -9,8 +9,8 @@ use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
 
-/// Runs `work` on every item on `threads` worker threads (the projection
-/// inside may still use the whole rayon pool) and gives the results to
+/// Runs `work` on every item on `threads` worker threads (a rayon pool of
+/// that size, which the projection inside uses too) and gives the results to
 /// `emit` in item order, each as soon as it and those before it are done.
 /// An error of `emit` (standard output failed) stops the workers after the
 /// item each is on and is returned. A panic in `work` is given to `emit` as
@@ -25,23 +25,34 @@ pub fn ordered_parallel<T: Sync, R: Send>(
     let next = AtomicUsize::new(0);
     let stop = AtomicBool::new(false);
     let (tx, rx) = mpsc::channel::<(usize, R)>();
+    // The workers are the threads of a pool of their own, so the
+    // projection's fan-out inside `work` runs on the worker's thread (or is
+    // stolen by an idle worker at the end) instead of being handed to the
+    // global pool and waited for, every 64 rows of every map.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.clamp(1, items.len().max(1)))
+        .build()
+        .map_err(|e| crate::error::CliError::runtime(e.to_string()))?;
     std::thread::scope(|s| {
-        for _ in 0..threads.clamp(1, items.len().max(1)) {
-            let tx = tx.clone();
-            let (next, stop, work, on_panic) = (&next, &stop, &work, &on_panic);
-            s.spawn(move || loop {
-                let i = next.fetch_add(1, Ordering::SeqCst);
-                if i >= items.len() || stop.load(Ordering::SeqCst) {
-                    break;
-                }
-                let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(&items[i])))
-                    .unwrap_or_else(|_| on_panic(i));
-                if tx.send((i, r)).is_err() {
-                    break;
+        let (next, stop, work, on_panic, pool) = (&next, &stop, &work, &on_panic, &pool);
+        s.spawn(move || {
+            pool.broadcast(|_| {
+                let tx = tx.clone();
+                loop {
+                    let i = next.fetch_add(1, Ordering::SeqCst);
+                    if i >= items.len() || stop.load(Ordering::SeqCst) {
+                        break;
+                    }
+                    let r =
+                        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(&items[i])))
+                            .unwrap_or_else(|_| on_panic(i));
+                    if tx.send((i, r)).is_err() {
+                        break;
+                    }
                 }
             });
-        }
-        drop(tx);
+            drop(tx);
+        });
         // Results that arrived before an earlier one: small (text), and
         // at most `items.len()` of them.
         let mut pending = BTreeMap::new();
