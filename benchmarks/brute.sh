@@ -5,10 +5,11 @@
 # latlong inputs. Goal: sh9 at least 10x faster. sh9 is timed as a whole
 # process (decode, setup, sum, write); numpy as its sum alone, in-process,
 # with OpenBLAS on its default threads and on one thread (the better median
-# is the baseline). numpy sums half or a quarter of the output rows and its time
-# is scaled to the whole map (its cost is linear in the normals); one full
-# 64x32 run checks that scaling. Also sh9's other two paths: a cross (face
-# rows) and an angular map (texel by texel).
+# is the baseline). numpy sums every output row (ROWS_FRACTION=4 sums a
+# quarter of them and scales the time: quicker, but a session-4 run showed
+# the scaled time 2.2x numpy's full run, per-chunk overheads not being
+# linear in the normals). Also sh9's other two paths: a cross (face rows)
+# and an angular map (texel by texel).
 # Usage: bash benchmarks/brute.sh   (RUNS=N; needs .venv with numpy; prints Markdown)
 source "$(dirname "$0")/common.sh"
 RUNS="${RUNS:-5}"
@@ -20,7 +21,8 @@ SRC="$SHARED/probes/polyhaven/royal_esplanade_1k.hdr"
 "$SH9" bench --files "$SRC" --resample "$WORK/in2k.pfm" --size 2048x1024 >&2
 "$SH9" bench --files "$SHARED/probes/cross/grace_cross.hdr" --resample "$WORK/cross.pfm" --size 768x1024 >&2
 # case label, input, output height, numpy rows summed
-CASES=("a in1k 32 16" "b in1k 64 32" "c in2k 32 8" "d in2k 64 16")
+F="${ROWS_FRACTION:-1}"
+CASES=("a in1k 32 $((32 / F))" "b in1k 64 $((64 / F))" "c in2k 32 $((32 / F))" "d in2k 64 $((64 / F))")
 # numpy LABEL ARGS...: appends numpy's (scaled) seconds to $WORK/LABEL.t
 numpy_run() {
     local label="$1"; shift
@@ -39,8 +41,6 @@ for _ in $(seq "$RUNS"); do
     time_cmd sh9_cross "$SH9" irradiance "$WORK/cross.pfm" --method brute --size 32 -o "$WORK/x.pfm"
     time_cmd sh9_ang "$SH9" irradiance "$SHARED/probes/angular/grace_probe.hdr" --method brute --size 32 -o "$WORK/g.pfm"
 done
-# numpy's full 64x32 run against its scaled time.
-OPENBLAS_NUM_THREADS=1 "$PY" "$NP" "$WORK/in1k.pfm" 32 > "$WORK/full.json"
 AFTER=$(load_avg)
 # best LABEL: the numpy setting (default threads or one) with the lower median.
 best() {
@@ -53,7 +53,6 @@ row() {
     local l="$1" what="$2" b; b=$(best "$l")
     echo "| $what | $(stats "sh9_$l") | $(stats "np_$l") | $(stats "np1_$l") | $(ratio "$b" "sh9_$l") | $(field "$WORK/check_$l.json" max_diff_over_max_e) |"
 }
-FULL=$("$PY" -c "import json; print('%.1f' % (1000 * json.load(open('$WORK/full.json'))['seconds'][0]))")
 cat <<MD
 ### Brute force against numpy (issue 12 item 4)
 
@@ -63,9 +62,8 @@ Input: \`royal_esplanade_1k.hdr\` as 1024x512 and box-resampled to 2048x1024 (PF
 the same file for both). sh9: \`sh9 irradiance IN.pfm --method brute --size H -o OUT.pfm\`,
 the whole process (a latlong input is summed row by row, \`sh9::reference::arcs\`).
 numpy: \`benchmarks/python/brute_numpy.py\`, the sum alone (float32 BLAS, chunks of
-1024 texels: \`max(N @ W.T, 0) @ L\`), timed on half (1024x512 input) or a quarter (2048x1024) of the output rows,
-evenly spaced, and scaled to the whole map; its full 64x32 run from 1024x512 took $FULL ms
-(one BLAS thread), against the scaled $(stats np1_a) ms (min, median).
+1024 texels: \`max(N @ W.T, 0) @ L\`), on 1/$F of the output rows (evenly
+spaced; the time scaled by $F).
 Times in ms, min and median; ratio = numpy (the better thread setting) / sh9,
 median (min); agreement = max |E_numpy - E_sh9| / max E on the rows numpy summed.
 
