@@ -339,6 +339,22 @@ impl Scene {
             .sum()
     }
 
+    /// Turns the whole scene about its +Y axis (through the origin) by
+    /// `degrees`, counter-clockwise seen from +Y (+Z towards +X, as
+    /// [`sh9::rotation::rot_y`]): every draw's transform is pre-multiplied,
+    /// so bounds, framing and normals follow. For an asset whose front is
+    /// not glTF's +Z (the shared `spot` OBJ faces -Z: 180 degrees).
+    pub fn turn_about_y(&mut self, degrees: f64) {
+        let r = sh9::rotation::rot_y(degrees.to_radians());
+        let mut turn = math::IDENTITY4;
+        for (i, row) in r.iter().enumerate() {
+            turn[i][..3].copy_from_slice(row);
+        }
+        for d in &mut self.draws {
+            d.transform = math::mul4(&turn, &d.transform);
+        }
+    }
+
     /// World-space bounds of every drawn vertex; `None` when nothing is drawn.
     pub fn bounds(&self) -> Option<Bounds> {
         let mut min = [f64::INFINITY; 3];
@@ -460,6 +476,30 @@ mod tests {
         let s = Scene::single(Mesh::default(), Material::default());
         assert!(matches!(s.validate("x"), Err(MeshError::EmptyScene(_))));
         assert!(s.bounds().is_none());
+    }
+
+    #[test]
+    fn a_half_turn_about_y_takes_the_front_to_the_back() {
+        // The quad spans x 0..1, y 0..1 at z = 0; a vertex at (0, 0, 1)
+        // marks its front. A half turn about +Y maps (x, y, z) to
+        // (-x, y, -z) exactly up to the rounding of sin(pi) (1.2e-16).
+        let mut m = quad();
+        m.vertices[4].position = [0.0, 0.0, 1.0];
+        m.indices = vec![0, 1, 2, 4, 2, 3];
+        let mut s = Scene::single(m, Material::default());
+        s.turn_about_y(180.0);
+        let b = s.bounds().unwrap();
+        let near = |a: [f64; 3], e: [f64; 3]| (0..3).all(|k| (a[k] - e[k]).abs() < 1e-12);
+        assert!(near(b.min, [-1.0, 0.0, -1.0]), "{b:?}");
+        assert!(near(b.max, [0.0, 1.0, 0.0]), "{b:?}");
+        // Back a quarter turn, 90 degrees in all: +Z goes to +X
+        // (counter-clockwise seen from +Y), +X to -Z.
+        s.turn_about_y(-90.0);
+        let b = s.bounds().unwrap();
+        assert!(
+            near(b.min, [0.0, 0.0, -1.0]) && near(b.max, [1.0, 1.0, 0.0]),
+            "{b:?}"
+        );
     }
 
     #[test]

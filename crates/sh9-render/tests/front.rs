@@ -112,6 +112,36 @@ fn a_front_marked_obj_shows_its_front_by_default() {
 }
 
 #[test]
+fn a_mesh_turned_half_round_shows_its_back_with_the_map_centre_behind() {
+    // `sh9 render --turn 180` (Scene::turn_about_y): for assets that face
+    // -Z (the shared spot). The mesh turns, the camera and the background
+    // do not: the cube shows a side face (green) where it showed red, and
+    // the image centre still sees the map's centre column (u = 1/2).
+    let Some(r) = renderer() else { return };
+    let dir = out_dir("front");
+    write(&dir, "cube.mtl", CUBE_MTL);
+    let mut scene = load_scene(&write(&dir, "cube.obj", CUBE_OBJ), None).unwrap();
+    scene.turn_about_y(180.0);
+    let gpu = r.upload(&scene).unwrap();
+    let mut c = sh9::ShCoeffs::zero();
+    c.c[0] = [2.0 * PI.sqrt(); 3];
+    let mut s = RenderSettings::new(48, 48, Lighting::from_coeffs(&c));
+    s.output = OutputKind::LinearFloat;
+    let seen = px(&r.render(&gpu, &s).unwrap(), 24, 24);
+    assert!(seen[1] > 0.99 && seen[0] < 0.01, "turned cube {seen:?}");
+
+    let mut two = load_scene(&write(&dir, "two.obj", TWO_TRIANGLES), None).unwrap();
+    two.turn_about_y(180.0);
+    let gpu = r.upload(&two).unwrap();
+    let mut s = RenderSettings::new(65, 65, Lighting::from_coeffs(&grace()));
+    s.output = OutputKind::LinearFloat;
+    s.background = Background::Environment(std::sync::Arc::new(column_map(64, 32)));
+    let centre = px(&r.render(&gpu, &s).unwrap(), 32, 32);
+    // As in the background test: rgba16float holds 0.5 exactly.
+    assert!((centre[0] - 0.5).abs() < 1e-3, "centre {centre:?}");
+}
+
+#[test]
 fn the_side_facing_the_camera_is_lit_from_behind_the_camera() {
     // L00 + L10 < 0: more light from the probe's -z, the direction behind
     // the default camera (the latlong's seam). The normal at the centre of

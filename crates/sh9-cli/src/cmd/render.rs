@@ -22,8 +22,8 @@ const EXAMPLES: &str = "Examples:
       --yaw 30 --pitch 10 -o b.png
   sh9 render --env probe.hdr --rotate-env 90,0,0 --mesh truck.glb \\
       --tonemap aces -o t.png
-  # spot.obj faces -Z in its file: --yaw 180 looks at its face
-  sh9 render --mesh spot.obj --texture spot.png --env probe.hdr --yaw 180 \\
+  # spot.obj faces -Z in its file: --turn 180 shows its face
+  sh9 render --mesh spot.obj --texture spot.png --env probe.hdr --turn 180 \\
       -o spot.png
   # linear float, transparent background:
   sh9 render --env probe.hdr --mesh m.glb --background transparent -o m.exr
@@ -43,6 +43,7 @@ OBJ files are read the same, nothing is flipped). The default camera
 the scene's X, Y, Z are the probe's x, y, -z, so behind the object is the
 centre of the map with +x to the right (as the file shows it), a latlong's
 seam is behind the camera, and the side facing the camera is lit from -z.
+--turn turns the mesh instead of the camera, for assets that face -Z.
 --rotate-env, --animate rotate and --sun-dir act in the probe frame, as
 `sh9 coeffs --rotate` (positive yaw turns the map's centre towards +x, to the
 right). The coefficients and exports are not affected.";
@@ -103,6 +104,18 @@ pub struct RenderArgs {
 
     #[command(flatten)]
     pub mesh_limits: super::mesh_args::MeshArgs,
+
+    /// Turn the mesh (or shape) about its +Y axis by DEG degrees before it
+    /// is framed and lit (+ = its +Z towards +X), for an asset whose front
+    /// is not +Z: spot.obj faces -Z, --turn 180 shows its face with the
+    /// map's centre still behind it (--yaw 180 would show the seam).
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub turn: f64,
 
     /// Camera orbit angle about +y in degrees (+ = camera moves towards +x).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -374,6 +387,7 @@ pub fn run(a: RenderArgs) -> Result<()> {
 /// (exit 2).
 fn check_view_args(a: &RenderArgs) -> Result<()> {
     for (flag, v) in [
+        ("--turn", a.turn),
         ("--yaw", a.yaw),
         ("--pitch", a.pitch),
         ("--exposure", a.exposure),
@@ -448,11 +462,14 @@ fn background_of(a: &RenderArgs, env_map: Option<Arc<EnvMap>>) -> Result<Backgro
 /// The mesh (its warnings printed, -o onto one of its textures refused) or
 /// the built-in shape.
 fn scene_of(a: &RenderArgs, output: &Path) -> Result<sh9_render::Scene> {
-    let scene = match &a.mesh {
+    let mut scene = match &a.mesh {
         Some(p) => sh9_render::load_scene_with(p, a.texture.as_deref(), &a.mesh_limits.limits())
             .map_err(super::mesh_args::mesh_error)?,
         None => a.shape.unwrap_or(Shape::Sphere).scene(),
     };
+    if a.turn != 0.0 {
+        scene.turn_about_y(a.turn);
+    }
     for w in &scene.warnings {
         eprintln!("warning: {w}");
     }
@@ -589,6 +606,7 @@ pub(crate) mod tests {
         );
         assert_eq!(code(&["--only", "--rotate-env", "1,2", "-o", "x.png"]), 2);
         assert_eq!(code(&["--only", "--pitch", "95", "-o", "x.png"]), 2);
+        assert_eq!(code(&["--only", "--turn", "nan", "-o", "x.png"]), 2);
         assert_eq!(
             code(&["--only", "--mesh", "/no/such/mesh.obj", "-o", "x.png"]),
             1
