@@ -9,8 +9,8 @@
 use crate::error::{Error, Result};
 use numpy::ndarray::{ArrayD, IxDyn};
 use numpy::{
-    IntoPyArray, PyArray3, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyUntypedArray,
-    PyUntypedArrayMethods,
+    IntoPyArray, PyArray3, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyReadonlyArray3,
+    PyUntypedArray, PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
 use sh9::frame::Mat3;
@@ -110,6 +110,21 @@ pub fn image_f32<'py>(
         np.call_method("array", (a,), Some(&kwargs))?
     };
     Ok(a.cast_into::<PyArray3<f32>>()?)
+}
+
+/// An image argument read for the core: the float32 `(H, W, 3)` array of
+/// [`image_f32`] borrowed read-only, with its width and height. The data is
+/// `ro.as_slice()?` for as long as `ro` lives.
+pub fn read_image<'py>(
+    py: Python<'py>,
+    obj: &Bound<'py, PyAny>,
+) -> PyResult<(PyReadonlyArray3<'py, f32>, usize, usize)> {
+    let arr = image_f32(py, obj)?;
+    let (h, w) = (arr.shape()[0], arr.shape()[1]);
+    let ro = arr
+        .try_readonly()
+        .map_err(|e| Error::value(format!("image: cannot read the array: {e}")))?;
+    Ok((ro, w, h))
 }
 
 /// Any float or integer array as a C-contiguous float64 copy.

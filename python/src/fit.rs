@@ -114,11 +114,7 @@ pub fn fit<'py>(
         Some(r) => Some(r.extract::<f64>()?),
     };
     let opts = options(py, albedo, k, regularize, prior)?;
-    let arr = arrays::image_f32(py, image)?;
-    let (h, w) = (arr.shape()[0], arr.shape()[1]);
-    let ro = arr
-        .try_readonly()
-        .map_err(|e| Error::value(format!("image: cannot read the array: {e}")))?;
+    let (ro, w, h) = arrays::read_image(py, image)?;
     let data: &[f32] = ro.as_slice()?;
     let mask = mask.map(|m| mask_of(py, m, w, h)).transpose()?;
     let policy = PixelPolicy {

@@ -8,7 +8,7 @@ use crate::arrays;
 use crate::error::Error;
 use crate::options::Options;
 use crate::project::{project_slice_with, warn_all};
-use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 
 /// The GPU adapter ``gpu_project`` runs on, as a string: index, name,
@@ -64,11 +64,7 @@ pub fn gpu_project<'py>(
             .into())
         }
     };
-    let arr = arrays::image_f32(py, image)?;
-    let (h, w) = (arr.shape()[0], arr.shape()[1]);
-    let ro = arr
-        .try_readonly()
-        .map_err(|e| Error::value(format!("image: cannot read the array: {e}")))?;
+    let (ro, w, h) = arrays::read_image(py, image)?;
     let data: &[f32] = ro.as_slice()?;
     let (c, warnings) = py.detach(|| {
         project_slice_with(data, w, h, &opts, |view, layout, name| {

@@ -7,7 +7,7 @@ use crate::arrays;
 use crate::error::{Error, Result};
 use crate::files::{self, EnvInput};
 use crate::options::{pixel_policy, resolve_layout, sanitize_image, scan_pixels, Options};
-use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::PyArrayDyn;
 use pyo3::exceptions::PyUserWarning;
 use pyo3::prelude::*;
 use sh9::{Frame, ImageView, ShCoeffs};
@@ -118,11 +118,7 @@ pub fn project<'py>(
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let opts = Options::parse(layout, frame, exposure, sanitize)?;
     if bands != 3 {
-        let arr = arrays::image_f32(py, image)?;
-        let (h, w) = (arr.shape()[0], arr.shape()[1]);
-        let ro = arr
-            .try_readonly()
-            .map_err(|e| Error::value(format!("image: cannot read the array: {e}")))?;
+        let (ro, w, h) = arrays::read_image(py, image)?;
         let data: &[f32] = ro.as_slice()?;
         let (c, warnings) = py.detach(|| {
             project_slice_with(data, w, h, &opts, |v, l, n| {
@@ -132,11 +128,7 @@ pub fn project<'py>(
         warn_all(py, &warnings)?;
         return arrays::bands_out(py, &c);
     }
-    let arr = arrays::image_f32(py, image)?;
-    let (h, w) = (arr.shape()[0], arr.shape()[1]);
-    let ro = arr
-        .try_readonly()
-        .map_err(|e| Error::value(format!("image: cannot read the array: {e}")))?;
+    let (ro, w, h) = arrays::read_image(py, image)?;
     let data: &[f32] = ro.as_slice()?;
     let (p, warnings) = py.detach(|| project_slice(data, w, h, &opts))?;
     warn_all(py, &warnings)?;
@@ -252,11 +244,7 @@ pub fn _bench_core(
     repeats: usize,
 ) -> PyResult<Vec<f64>> {
     let opts = Options::parse(layout, "probe", 1.0, false)?;
-    let arr = arrays::image_f32(py, image)?;
-    let (h, w) = (arr.shape()[0], arr.shape()[1]);
-    let ro = arr
-        .try_readonly()
-        .map_err(|e| Error::value(format!("image: cannot read the array: {e}")))?;
+    let (ro, w, h) = arrays::read_image(py, image)?;
     let data: &[f32] = ro.as_slice()?;
     let times = py.detach(|| -> Result<Vec<f64>> {
         (0..repeats.max(1))

@@ -7,7 +7,7 @@ use crate::error::{Error, Result};
 use crate::lighting::unit;
 use crate::options::{parse_frame, pixel_policy, resolve_layout, sanitize_image, scan_pixels};
 use crate::project::warn_all;
-use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyArrayDyn, PyArrayMethods};
 use pyo3::prelude::*;
 use sh9::frame::{mat3_mul_vec, transpose};
 use sh9::reference::Source;
@@ -44,11 +44,7 @@ pub fn reference_irradiance<'py>(
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let kind = layout.map(crate::options::parse_layout).transpose()?;
     let to_probe = transpose(&parse_frame(frame)?.from_probe());
-    let arr = arrays::image_f32(py, image)?;
-    let (h, w) = (arr.shape()[0], arr.shape()[1]);
-    let ro = arr
-        .try_readonly()
-        .map_err(|e| Error::value(format!("image: cannot read the array: {e}")))?;
+    let (ro, w, h) = arrays::read_image(py, image)?;
     let data: &[f32] = ro.as_slice()?;
     let (n, shape) = arrays::vectors(py, normals, "normals")?;
     let nro = n.readonly();
