@@ -84,6 +84,10 @@ def test_paths_may_be_pathlike_or_str(probes: List[Path]) -> None:
 
 
 LONG_BATCH = """
+import signal
+# A SIGINT ignored by whoever started the tests (a background job inherits
+# SIG_IGN, and Python then installs no handler) must not hide the cancel.
+signal.signal(signal.SIGINT, signal.default_int_handler)
 import sh9
 paths = {files!r} * 200
 print('start', flush=True)
@@ -92,6 +96,10 @@ print('finished', flush=True)
 """
 
 LONG_REFERENCE = """
+import signal
+# A SIGINT ignored by whoever started the tests (a background job inherits
+# SIG_IGN, and Python then installs no handler) must not hide the cancel.
+signal.signal(signal.SIGINT, signal.default_int_handler)
 import numpy as np, sh9
 img = np.ones((1024, 2048, 3), np.float32)
 normals = np.tile([0.0, 0.0, 1.0], (200000, 1))  # 4e11 texel-normal pairs

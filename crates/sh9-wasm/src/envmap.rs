@@ -190,13 +190,17 @@ mod tests {
         let m = EnvMap::decode(&bytes, "c.pfm", &DecodeOptions::default()).unwrap();
         assert_eq!(m.layout.kind(), LayoutKind::LatLong);
         let (c, sa) = m.project().unwrap();
-        // Exact texel integrals: only f64 rounding remains.
+        // Exact texel integrals: the solid angle is summed in f64.
         assert!((sa - 4.0 * std::f64::consts::PI).abs() < 1e-9);
+        // The coefficients are summed in f32 lanes (README, "Precision of
+        // the sums"): |error| <= g(21) C_lm F with g(21) = 1.25e-6, F = 4 pi
+        // (L = 1) and C_lm at most 4 k20 = 1.262: 2e-5 (measured 1.3e-8).
+        let bound = 1.25e-6 * 4.0 * std::f64::consts::PI * 1.262;
         let want = 2.0 * std::f64::consts::PI.sqrt();
         for ch in 0..3 {
-            assert!((c.c[0][ch] - want).abs() < 1e-9);
+            assert!((c.c[0][ch] - want).abs() < bound);
             for i in 1..9 {
-                assert!(c.c[i][ch].abs() < 1e-9, "{i} {}", c.c[i][ch]);
+                assert!(c.c[i][ch].abs() < bound, "{i} {}", c.c[i][ch]);
             }
         }
     }
