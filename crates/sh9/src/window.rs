@@ -106,19 +106,30 @@ pub struct Change {
 /// How much the window that turned `before` into `after` changed the
 /// irradiance (both raw `L_lm`; see [`Change`] for the measures).
 pub fn change(before: &ShCoeffs, after: &ShCoeffs) -> Change {
-    let eb = irradiance_coeffs(before);
-    let ea = irradiance_coeffs(after);
     let energy = |c: &ShCoeffs| c.to_flat().iter().map(|v| v * v).sum::<f64>();
-    let e0 = energy(&eb);
-    let energy_rel = if e0 > 0.0 {
-        (energy(&ea) - e0) / e0
+    let (eb, ea) = (irradiance_coeffs(before), irradiance_coeffs(after));
+    change_of(energy(&eb), energy(&ea), |d| {
+        (irradiance(before, d), irradiance(after, d))
+    })
+}
+
+/// The [`Change`] from the energies of the irradiance coefficients before
+/// and after (`integral E^2` by Parseval) and `at(n)`, the irradiance
+/// before and after at a normal: the one measure of nine coefficients and
+/// of N bands ([`crate::sh::window::change`]).
+pub(crate) fn change_of(
+    e_before: f64,
+    e_after: f64,
+    mut at: impl FnMut([f64; 3]) -> ([f64; 3], [f64; 3]),
+) -> Change {
+    let energy_rel = if e_before > 0.0 {
+        (e_after - e_before) / e_before
     } else {
         0.0
     };
     let (mut dmax, mut emax) = (0.0f64, 0.0f64);
     for d in fibonacci(CHANGE_SAMPLES) {
-        let a = irradiance(before, d);
-        let b = irradiance(after, d);
+        let (a, b) = at(d);
         for ch in 0..3 {
             dmax = dmax.max((a[ch] - b[ch]).abs());
             emax = emax.max(a[ch].abs());

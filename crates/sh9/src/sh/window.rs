@@ -172,27 +172,10 @@ pub fn change(before: &ShN, after: &ShN) -> Change {
     let eb = irradiance_coeffs(before);
     let ea = irradiance_coeffs(after);
     let energy = |c: &ShN| c.c.iter().flatten().map(|v| v * v).sum::<f64>();
-    let e0 = energy(&eb);
-    let energy_rel = if e0 > 0.0 {
-        (energy(&ea) - e0) / e0
-    } else {
-        0.0
-    };
     let mut ev = Evaluator::new(before.bands().max(after.bands()));
-    let (mut dmax, mut emax) = (0.0f64, 0.0f64);
-    for d in fibonacci(window::CHANGE_SAMPLES) {
-        let a = ev.eval(&eb, d);
-        let b = ev.eval(&ea, d);
-        for ch in 0..3 {
-            dmax = dmax.max((a[ch] - b[ch]).abs());
-            emax = emax.max(a[ch].abs());
-        }
-    }
-    Change {
-        energy_rel,
-        max_abs_diff: dmax,
-        max_rel_diff: if emax > 0.0 { dmax / emax } else { 0.0 },
-    }
+    window::change_of(energy(&eb), energy(&ea), |d| {
+        (ev.eval(&eb, d), ev.eval(&ea, d))
+    })
 }
 
 /// Result of [`auto`]: as [`crate::window::AutoWindow`] for N bands.
