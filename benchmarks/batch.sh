@@ -4,13 +4,14 @@
 # interleaved, with the peak memory and the CPU time per map. Goal on an
 # idle machine: two threads at least 1.8x faster than one.
 #
-# "One thread" is measured two ways: RAYON_NUM_THREADS=1 alone (sh9 still
-# decodes each Radiance file on a thread of its own, a block ahead of the
-# projection, so that run can use more than one core), and pinned to one
-# core with taskset (RAYON_NUM_THREADS=1, `taskset -c 0`) against two
-# (`taskset -c 0,1`): the throughput of one core against two. The CPU
-# time (user + sys) per map does not depend on the load, so it shows what
-# running on two threads costs in extra work.
+# "One thread" is measured two ways: RAYON_NUM_THREADS=1 alone (since
+# session 5 that is one thread in all: the CLI decodes inline on one thread
+# and inside a batch's workers, where it used to decode each file on a
+# thread of its own), and pinned to one core with taskset
+# (RAYON_NUM_THREADS=1, `taskset -c 0`) against two (`taskset -c 0,1`): the
+# throughput of one core against two. The CPU time (user + sys) per map
+# does not depend on the load, so it shows what running on two threads
+# costs in extra work.
 # Usage: bash benchmarks/batch.sh   (COPIES=N maps, RUNS=N; prints Markdown)
 source "$(dirname "$0")/common.sh"
 COPIES="${COPIES:-240}"

@@ -47,6 +47,7 @@ impl Options {
                     PixelPolicy::Refuse
                 },
                 limits,
+                ..LoadOptions::default()
             },
             frame: parse_frame(frame)?,
         })

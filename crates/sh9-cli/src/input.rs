@@ -52,8 +52,14 @@ impl Default for EnvArgs {
 }
 
 impl EnvArgs {
-    /// The loading options these flags say.
+    /// The loading options these flags say. A streamed file decodes on a
+    /// thread of its own only where that thread has a core to itself: not
+    /// with one thread (`RAYON_NUM_THREADS=1` means one thread in all), and
+    /// not inside a worker of a batch (`--jsonl` over many files), whose
+    /// workers already keep every core busy (issue 12 item 6).
     pub fn load_options(&self) -> LoadOptions {
+        let spare_core =
+            rayon::current_num_threads() > 1 && rayon::current_thread_index().is_none();
         LoadOptions {
             layout: self.layout,
             exposure: self.exposure,
@@ -65,6 +71,7 @@ impl EnvArgs {
             limits: sh9_io::Limits {
                 max_pixels: self.max_pixels,
             },
+            decode_thread: spare_core,
         }
     }
 }

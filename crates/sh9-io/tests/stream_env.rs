@@ -11,18 +11,44 @@ use sh9_io::env::{stream_env, LoadOptions, Source, StreamedEnv};
 use sh9_io::load_env;
 use std::path::Path;
 
-/// The streamed projection of `path` and what stream_env says.
+/// The streamed projection of `path` and what stream_env says, decoded on
+/// a thread of its own; the same file decoded inline
+/// (`decode_thread: false`, one thread in all) must give the same bits,
+/// notes and errors.
 fn streamed(
     path: &Path,
     opts: &LoadOptions,
 ) -> Result<(StreamedEnv, sh9::projection::Projection), String> {
-    let mut proj: Option<StreamProjector> = None;
-    let env = stream_env(Source::Path(path), opts, &mut |layout, y0, rows| {
-        let p = proj.get_or_insert_with(|| StreamProjector::new(layout.clone()));
-        p.feed(y0, rows).unwrap();
-    })
-    .map_err(|e| e.to_string())?;
-    Ok((env, proj.unwrap().finish().unwrap()))
+    let run = |decode_thread| {
+        let opts = LoadOptions {
+            decode_thread,
+            ..*opts
+        };
+        let mut proj: Option<StreamProjector> = None;
+        let env = stream_env(Source::Path(path), &opts, &mut |layout, y0, rows| {
+            let p = proj.get_or_insert_with(|| StreamProjector::new(layout.clone()));
+            p.feed(y0, rows).unwrap();
+        })
+        .map_err(|e| e.to_string())?;
+        Ok((env, proj.unwrap().finish().unwrap()))
+    };
+    let (threaded, inline) = (run(true), run(false));
+    match (&threaded, &inline) {
+        (Ok((a, pa)), Ok((b, pb))) => {
+            assert_eq!(
+                pa.coeffs.c,
+                pb.coeffs.c,
+                "{}: inline decode",
+                path.display()
+            );
+            assert_eq!(pa.solid_angle_sum.to_bits(), pb.solid_angle_sum.to_bits());
+            assert_eq!(a.warnings, b.warnings, "{}: inline decode", path.display());
+            assert_eq!(a.streamed, b.streamed);
+        }
+        (Err(a), Err(b)) => assert_eq!(a, b, "{}: inline decode", path.display()),
+        _ => panic!("{}: inline decode disagrees: {inline:?}", path.display()),
+    }
+    threaded
 }
 
 fn same_as_load_env(path: &Path, opts: &LoadOptions, expect_streamed: bool) {
@@ -229,21 +255,28 @@ fn faces_same_as_load_env(source: Source<'_>) {
     let view =
         sh9::ImageView::new(whole.image.width, whole.image.height, &whole.image.data).unwrap();
     let want = project_detailed(&view, &whole.layout).unwrap();
-    let mut proj: Option<StreamProjector> = None;
-    let mut blocks = 0;
-    let env = stream_env(source, &LoadOptions::default(), &mut |layout, y0, rows| {
-        blocks += 1;
-        let p = proj.get_or_insert_with(|| StreamProjector::new(layout.clone()));
-        p.feed(y0, rows).unwrap();
-    })
-    .unwrap();
-    assert!(env.streamed);
-    assert!(blocks >= 6, "{blocks} blocks");
-    assert_eq!(env.name, whole.name);
-    assert_eq!(env.warnings, whole.warnings);
-    let got = proj.unwrap().finish().unwrap();
-    assert_eq!(got.coeffs.c, want.coeffs.c);
-    assert_eq!(got.solid_angle_sum, want.solid_angle_sum);
+    // Decoded on a thread of its own and inline: the same bits either way.
+    for decode_thread in [true, false] {
+        let opts = LoadOptions {
+            decode_thread,
+            ..Default::default()
+        };
+        let mut proj: Option<StreamProjector> = None;
+        let mut blocks = 0;
+        let env = stream_env(source, &opts, &mut |layout, y0, rows| {
+            blocks += 1;
+            let p = proj.get_or_insert_with(|| StreamProjector::new(layout.clone()));
+            p.feed(y0, rows).unwrap();
+        })
+        .unwrap();
+        assert!(env.streamed);
+        assert!(blocks >= 6, "{blocks} blocks");
+        assert_eq!(env.name, whole.name);
+        assert_eq!(env.warnings, whole.warnings);
+        let got = proj.unwrap().finish().unwrap();
+        assert_eq!(got.coeffs.c, want.coeffs.c, "decode_thread {decode_thread}");
+        assert_eq!(got.solid_angle_sum, want.solid_angle_sum);
+    }
 }
 
 #[test]

@@ -65,6 +65,7 @@ impl EnvMap {
                 PixelPolicy::Refuse
             },
             limits,
+            ..LoadOptions::default()
         };
         let env = sh9_io::load_env(Source::Bytes { bytes, name }, &load).map_err(|e| {
             let hint = match &e {

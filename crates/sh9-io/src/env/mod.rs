@@ -76,6 +76,13 @@ pub struct LoadOptions {
     pub pixels: PixelPolicy,
     /// Size limits for the decoders.
     pub limits: Limits,
+    /// Whether [`stream_env`] decodes a streamed file on a thread of its
+    /// own, a block or two ahead of the consumer (`true`, the default: the
+    /// decode and the consumer's work overlap), or on the caller's thread
+    /// between the consumer's blocks (`false`: one thread in all, for a
+    /// caller asked for one thread, or one that already keeps every core
+    /// busy with other files). The result is the same bits either way.
+    pub decode_thread: bool,
 }
 
 impl Default for LoadOptions {
@@ -85,6 +92,7 @@ impl Default for LoadOptions {
             exposure: 1.0,
             pixels: PixelPolicy::Refuse,
             limits: Limits::default(),
+            decode_thread: true,
         }
     }
 }

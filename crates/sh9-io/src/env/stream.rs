@@ -137,20 +137,51 @@ fn stream_rows(
     let OpenRows {
         name,
         format,
-        source: mut src,
+        source: src,
         ..
     } = open;
     let (width, height) = src.size();
-    let mut policy = RowPolicy::new(opts.pixels, opts.exposure, width);
-    // Decoding and the policy run on their own thread, a block or two
-    // ahead of the consumer (the projection), so the two overlap; the
-    // consumer sends each block back to be decoded into again (no fresh
-    // allocation, zeroing or page faults per block). At most QUEUE + 2
-    // blocks are alive (one decoding, QUEUE queued, one consumed); an
-    // error ends the stream.
+    let policy = RowPolicy::new(opts.pixels, opts.exposure, width);
+    let finished = if opts.decode_thread {
+        decode_overlapped(src, policy, &layout, rows)?
+    } else {
+        decode_inline(src, policy, &layout, rows)?
+    };
+    let Some((src, policy)) = finished else {
+        let fmt = format.unwrap_or(Format::Hdr);
+        return Err(IoError::corrupt(&name, fmt, "the decoder stopped early").into());
+    };
+    let mut warnings: Vec<Warning> = src.finish()?.into_iter().map(Warning::Decoder).collect();
+    policy.finish(&name, &mut warnings)?;
+    Ok(StreamedEnv {
+        name,
+        format,
+        width,
+        height,
+        layout,
+        warnings,
+        streamed: true,
+    })
+}
+
+/// A row source and its policy after the last block: `None` when the
+/// decoder stopped early.
+type Finished = Option<(Box<dyn RowSource>, RowPolicy)>;
+
+/// Decodes on a thread of its own, a block or two ahead of the consumer
+/// (the projection), so the two overlap; the consumer sends each block back
+/// to be decoded into again (no fresh allocation, zeroing or page faults per
+/// block). At most QUEUE + 2 blocks are alive (one decoding, QUEUE queued,
+/// one consumed); an error ends the stream.
+fn decode_overlapped(
+    mut src: Box<dyn RowSource>,
+    mut policy: RowPolicy,
+    layout: &EnvLayout,
+    rows: &mut dyn FnMut(&EnvLayout, usize, &[f32]),
+) -> Result<Finished, IoError> {
     let (send, recv) = std::sync::mpsc::sync_channel::<Result<(usize, Vec<f32>), IoError>>(QUEUE);
     let (give_back, take_back) = std::sync::mpsc::channel::<Vec<f32>>();
-    let finished = std::thread::scope(|scope| {
+    std::thread::scope(|scope| {
         let clean = src.clean();
         let decoder = scope.spawn(move || loop {
             let mut block = take_back.try_recv().unwrap_or_default();
@@ -170,24 +201,26 @@ fn stream_rows(
         });
         for item in recv {
             let (y0, block) = item?;
-            rows(&layout, y0, &block);
+            rows(layout, y0, &block);
             let _ = give_back.send(block);
         }
-        Ok::<_, IoError>(decoder.join().ok().flatten())
-    })?;
-    let Some((src, policy)) = finished else {
-        let fmt = format.unwrap_or(Format::Hdr);
-        return Err(IoError::corrupt(&name, fmt, "the decoder stopped early").into());
-    };
-    let mut warnings: Vec<Warning> = src.finish()?.into_iter().map(Warning::Decoder).collect();
-    policy.finish(&name, &mut warnings)?;
-    Ok(StreamedEnv {
-        name,
-        format,
-        width,
-        height,
-        layout,
-        warnings,
-        streamed: true,
+        Ok(decoder.join().ok().flatten())
     })
+}
+
+/// Decodes on the caller's thread, one block at a time into the same
+/// buffer, between the consumer's blocks: one thread in all.
+fn decode_inline(
+    mut src: Box<dyn RowSource>,
+    mut policy: RowPolicy,
+    layout: &EnvLayout,
+    rows: &mut dyn FnMut(&EnvLayout, usize, &[f32]),
+) -> Result<Finished, IoError> {
+    let clean = src.clean();
+    let mut block = Vec::new();
+    while let Some(y0) = src.next_rows(STREAM_ROWS, &mut block)? {
+        policy.rows(y0, &mut block, clean);
+        rows(layout, y0, &block);
+    }
+    Ok(Some((src, policy)))
 }
