@@ -166,15 +166,10 @@ fn add_to(acc: &mut Lane, x: &Lane) {
     }
 }
 
-/// Texels of a face row split into channel planes at a time: one tight
-/// loop over 6 KB of pixels, so the reads of the next cache lines overlap
-/// (a face row is a short run of memory the prefetchers barely learn).
-const PLANE_TEXELS: usize = 4 * BLOCK_TEXELS;
-
-/// Splits up to [`PLANE_TEXELS`] interleaved RGB texels into one plane per
-/// channel.
+/// Splits up to [`BLOCK_TEXELS`] interleaved RGB texels into one plane per
+/// channel (a loop the compiler vectorises with shuffles).
 #[inline(always)]
-fn split_planes(px: &[f32], plane: &mut [[f32; PLANE_TEXELS]; 3]) {
+fn split_planes(px: &[f32], plane: &mut [[f32; BLOCK_TEXELS]; 3]) {
     let [pr, pg, pb] = plane;
     for (((r, g), b), p) in pr
         .iter_mut()
@@ -189,41 +184,37 @@ fn split_planes(px: &[f32], plane: &mut [[f32; PLANE_TEXELS]; 3]) {
 }
 
 /// One cube block (`plane`: its texels, one slice per channel, a multiple
-/// of [`LANE_TEXELS`] long, at most [`BLOCK_TEXELS`]), lane by lane:
-/// `a[channel][sum][lane]`, each channel in its own pass (six accumulators
-/// of eight lanes).
+/// of [`LANE_TEXELS`] long, at most [`BLOCK_TEXELS`]; `w`, `s`: the tables
+/// over the same texels), lane by lane: `a[channel][sum][lane]`. The three
+/// channels go in one pass (eighteen accumulators of eight lanes), so the
+/// four tables are loaded once for the three channels.
 #[inline(always)]
 fn face_block(plane: [&[f32]; 3], w: [&[f32]; 3], s: &[f32]) -> [[Lane; 6]; 3] {
-    let mut out = [[[0.0f32; LANE_TEXELS]; 6]; 3];
-    for (o, pl) in out.iter_mut().zip(plane.iter()) {
-        let mut a = [[0.0f32; LANE_TEXELS]; 6];
-        let steps = pl
-            .chunks_exact(LANE_TEXELS)
-            .zip(w[0].chunks_exact(LANE_TEXELS))
-            .zip(w[1].chunks_exact(LANE_TEXELS))
-            .zip(w[2].chunks_exact(LANE_TEXELS))
-            .zip(s.chunks_exact(LANE_TEXELS));
-        for ((((v, w0), w1), w2), ss) in steps {
-            let v: &Lane = v.try_into().unwrap();
-            let (w0, w1, w2): (&Lane, &Lane, &Lane) = (
-                w0.try_into().unwrap(),
-                w1.try_into().unwrap(),
-                w2.try_into().unwrap(),
-            );
-            let ss: &Lane = ss.try_into().unwrap();
-            let x1 = mul(v, w1);
-            let x2 = mul(v, w2);
-            let x2s = mul(&x2, ss);
-            add_to(&mut a[0], &mul(v, w0));
-            add_to(&mut a[1], &x1);
-            add_to(&mut a[2], &mul(&x1, ss));
-            add_to(&mut a[3], &x2);
-            add_to(&mut a[4], &x2s);
-            add_to(&mut a[5], &mul(&x2s, ss));
+    let mut a = [[[0.0f32; LANE_TEXELS]; 6]; 3];
+    let steps = plane[0]
+        .chunks_exact(LANE_TEXELS)
+        .zip(plane[1].chunks_exact(LANE_TEXELS))
+        .zip(plane[2].chunks_exact(LANE_TEXELS))
+        .zip(w[0].chunks_exact(LANE_TEXELS))
+        .zip(w[1].chunks_exact(LANE_TEXELS))
+        .zip(w[2].chunks_exact(LANE_TEXELS))
+        .zip(s.chunks_exact(LANE_TEXELS));
+    for ((((((r, g), b), w0), w1), w2), ss) in steps {
+        let lane = |x: &[f32]| -> Lane { x.try_into().unwrap() };
+        let (w0, w1, w2, ss) = (lane(w0), lane(w1), lane(w2), lane(ss));
+        for (ac, v) in a.iter_mut().zip([lane(r), lane(g), lane(b)]) {
+            let x1 = mul(&v, &w1);
+            let x2 = mul(&v, &w2);
+            let x2s = mul(&x2, &ss);
+            add_to(&mut ac[0], &mul(&v, &w0));
+            add_to(&mut ac[1], &x1);
+            add_to(&mut ac[2], &mul(&x1, &ss));
+            add_to(&mut ac[3], &x2);
+            add_to(&mut ac[4], &x2s);
+            add_to(&mut ac[5], &mul(&x2s, &ss));
         }
-        *o = a;
     }
-    out
+    a
 }
 
 /// The [`FaceSums`] of one face row: `px` its `3 f` floats, `w` the three
@@ -236,30 +227,25 @@ pub(crate) fn face_sums(px: &[f32], w: [&[f32]; 3], s: &[f32], exact: [&[f64]; 3
     let w = [&w[0][..f], &w[1][..f], &w[2][..f]];
     let whole = f / LANE_TEXELS * LANE_TEXELS;
     let mut wide = [[[0.0f64; LANE_TEXELS]; 6]; 3];
-    let mut plane = [[0.0f32; PLANE_TEXELS]; 3];
-    let mut p0 = 0;
-    while p0 < whole {
-        let p1 = (p0 + PLANE_TEXELS).min(whole);
-        split_planes(&px[3 * p0..3 * p1], &mut plane);
-        let mut b0 = p0;
-        while b0 < p1 {
-            let b1 = (b0 + BLOCK_TEXELS).min(p1);
-            let (q0, q1) = (b0 - p0, b1 - p0);
-            let part = face_block(
-                [&plane[0][q0..q1], &plane[1][q0..q1], &plane[2][q0..q1]],
-                [&w[0][b0..b1], &w[1][b0..b1], &w[2][b0..b1]],
-                &s[b0..b1],
-            );
-            for (wc, pc) in wide.iter_mut().zip(part.iter()) {
-                for (wk, pk) in wc.iter_mut().zip(pc.iter()) {
-                    for i in 0..LANE_TEXELS {
-                        wk[i] += pk[i] as f64;
-                    }
+    let mut plane = [[0.0f32; BLOCK_TEXELS]; 3];
+    let mut b0 = 0;
+    while b0 < whole {
+        let b1 = (b0 + BLOCK_TEXELS).min(whole);
+        split_planes(&px[3 * b0..3 * b1], &mut plane);
+        let q = b1 - b0;
+        let part = face_block(
+            [&plane[0][..q], &plane[1][..q], &plane[2][..q]],
+            [&w[0][b0..b1], &w[1][b0..b1], &w[2][b0..b1]],
+            &s[b0..b1],
+        );
+        for (wc, pc) in wide.iter_mut().zip(part.iter()) {
+            for (wk, pk) in wc.iter_mut().zip(pc.iter()) {
+                for i in 0..LANE_TEXELS {
+                    wk[i] += pk[i] as f64;
                 }
             }
-            b0 = b1;
         }
-        p0 = p1;
+        b0 = b1;
     }
     let mut out: FaceSums = [[0.0; 3]; 6];
     for (ch, wc) in wide.iter().enumerate() {
