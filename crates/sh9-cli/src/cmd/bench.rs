@@ -70,42 +70,6 @@ pub(crate) fn median_ms(repeats: usize, mut f: impl FnMut()) -> f64 {
     t[t.len() / 2]
 }
 
-/// The streaming-read baseline: one pass over the buffer summing each
-/// channel in f64 (the least any projection must do: read every float once
-/// and accumulate it), with 12 accumulators (four texels of three
-/// channels) so the loop is bound by the reads, not by the latency of one
-/// chain of additions.
-fn streaming_sum(data: &[f32]) -> [f64; 3] {
-    let mut a = [0.0f64; 12];
-    let mut chunks = data.chunks_exact(12);
-    for c in &mut chunks {
-        for i in 0..12 {
-            a[i] += c[i] as f64;
-        }
-    }
-    let mut s = [0.0f64; 3];
-    for (i, v) in a.iter().enumerate() {
-        s[i % 3] += v;
-    }
-    for (i, v) in chunks.remainder().iter().enumerate() {
-        s[i % 3] += *v as f64;
-    }
-    s
-}
-
-/// A deterministic, non-constant test image (values in [0.1, 2.1)).
-fn synthetic(w: usize, h: usize) -> Vec<f32> {
-    let mut v = Vec::with_capacity(3 * w * h);
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    for _ in 0..3 * w * h {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        v.push(0.1 + (state >> 40) as f32 / (1u64 << 23) as f32);
-    }
-    v
-}
-
 pub fn run(args: BenchArgs) -> Result<()> {
     if let (Some(out), Some(size)) = (&args.resample, args.size) {
         return crate::cmd::bench_stream::resample(&args.files, size, out);
@@ -113,54 +77,7 @@ pub fn run(args: BenchArgs) -> Result<()> {
     if args.stream {
         return crate::cmd::bench_stream::table(&args.files, args.repeats);
     }
-    println!("| map | threads | layout build ms | projection ms | ns/texel | all-f64 projection ms | streaming read ms | ratio projection/read |");
-    println!("|---|---|---|---|---|---|---|---|");
-    for (kind, w, h) in [
-        (LayoutKind::LatLong, 1024, 512),
-        (LayoutKind::LatLong, 4096, 2048),
-        (LayoutKind::Angular, 1000, 1000),
-        (LayoutKind::VCross, 768, 1024),
-        (LayoutKind::VCross, 3072, 4096),
-    ] {
-        let data = synthetic(w, h);
-        let img = ImageView::new(w, h, &data).map_err(CliError::runtime)?;
-        for &threads in &args.threads {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .map_err(|e| CliError::runtime(e.to_string()))?;
-            pool.install(|| {
-                let build = median_ms(args.repeats.min(5), || {
-                    std::hint::black_box(EnvLayout::new(kind, w, h).unwrap());
-                });
-                let layout = EnvLayout::new(kind, w, h).unwrap();
-                let proj = median_ms(args.repeats, || {
-                    std::hint::black_box(sh9::project(&img, &layout).unwrap());
-                });
-                // The same sums with every product in f64 (no f32 lanes).
-                let f64_ms = median_ms(args.repeats, || {
-                    std::hint::black_box(sh9::projection::project_f64(&img, &layout).unwrap());
-                });
-                // The baseline is single-threaded by nature; with N threads
-                // it is split over rows the same way for a fair ratio.
-                let read = median_ms(args.repeats, || {
-                    use rayon::prelude::*;
-                    let s: [f64; 3] = data
-                        .par_chunks(3 * w)
-                        .map(streaming_sum)
-                        .reduce(|| [0.0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]]);
-                    std::hint::black_box(s);
-                });
-                let texels = (w * h) as f64;
-                println!(
-                    "| {} {w}x{h} | {threads} | {build:.2} | {proj:.3} | {:.2} | {f64_ms:.3} | {read:.3} | {:.2} |",
-                    kind.name(),
-                    proj * 1e6 / texels,
-                    proj / read
-                );
-            });
-        }
-    }
+    crate::cmd::bench_proj::table(&args.threads, args.repeats)?;
     if args.files.is_empty() {
         return Ok(());
     }
@@ -204,19 +121,4 @@ pub fn run(args: BenchArgs) -> Result<()> {
         );
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn streaming_sum_adds_channels() {
-        assert_eq!(
-            super::streaming_sum(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]),
-            [5.0, 7.0, 9.0]
-        );
-        // Past one 12-float step: the accumulators and the remainder.
-        let v: Vec<f32> = (0..30).map(|i| i as f32).collect();
-        let want = [0, 1, 2].map(|c| (0..10).map(|t| (3 * t + c) as f64).sum::<f64>());
-        assert_eq!(super::streaming_sum(&v), want);
-    }
 }

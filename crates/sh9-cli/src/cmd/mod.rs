@@ -2,6 +2,7 @@
 pub mod bands;
 pub mod bench;
 pub mod bench_irr;
+pub mod bench_proj;
 pub mod bench_stream;
 pub mod coeffs;
 #[cfg(feature = "gpu")]
