@@ -13,8 +13,12 @@
 //! `S5 = sum L dOmega l^2 s'^2`, giving
 //! `u = (S2, t' S1, S1)` and `uu = [[S5, t' S4, S4], [t' S4, t'^2 S3, t' S3],
 //! [S4, t' S3, S3]]`; then `sum L d_m dOmega = E_mp u_p` and
-//! `sum L d_m d_n dOmega = E_mp E_nq uu_pq` (entries of `E` are 0 and ±1,
-//! so this step is exact selection).
+//! `sum L d_m d_n dOmega = E_mp E_nq uu_pq`. `E` has one nonzero entry,
+//! ±1, in each row, so this step is exact selection: `d_m = E_mp u_p` for
+//! that entry's column `p` ([`selection`], found once per face row). It
+//! gives the value the full products summed gave (the zero terms only
+//! changed the sign of a zero, which the sums starting at +0 absorb), for
+//! finite moments.
 
 use super::{lanes, Accumulator};
 use crate::basis::{self, BasisConsts};
@@ -29,9 +33,10 @@ pub(super) fn cube_row(row: &[f32], c: &CubeLayout, y: usize) -> Accumulator {
         let (w, s, exact, t, omega) = c.lanes_row(fr.jj);
         let px = &row[3 * fr.x0..3 * (fr.x0 + f)];
         let sums = lanes::face_sums(px, w, s, exact);
+        let sel = selection(&fr.e);
         for ch in 0..3 {
             let m: [f64; 6] = std::array::from_fn(|q| sums[q][ch]);
-            add_face(&mut acc, ch, &k, &m, t, &fr.e);
+            add_face(&mut acc, ch, &k, &m, t, &sel);
         }
         acc.solid_angle += omega;
         acc.count += f as u64;
@@ -39,15 +44,24 @@ pub(super) fn cube_row(row: &[f32], c: &CubeLayout, y: usize) -> Accumulator {
     acc
 }
 
+/// For each axis `a` of `d`, the column `p` of the nonzero entry of row
+/// `a` of `E` and that entry (±1).
+fn selection(e: &[[f64; 3]; 3]) -> [(usize, f64); 3] {
+    std::array::from_fn(|a| {
+        let p = (0..3).find(|&p| e[a][p] != 0.0).unwrap_or(0);
+        (p, e[a][p])
+    })
+}
+
 /// Adds one face row's contribution (its six sums `m` of channel `ch`) to
-/// the nine coefficients.
+/// the nine coefficients; `sel`: the face's [`selection`].
 fn add_face(
     acc: &mut Accumulator,
     ch: usize,
     k: &BasisConsts,
     m: &[f64; 6],
     t: f64,
-    e: &[[f64; 3]; 3],
+    sel: &[(usize, f64); 3],
 ) {
     let [s0, s1, s2, s3, s4, s5] = *m;
     let u = [s2, t * s1, s1];
@@ -56,16 +70,8 @@ fn add_face(
         [t * s4, t * t * s3, t * s3],
         [s4, t * s3, s3],
     ];
-    let d = |a: usize| (0..3).map(|p| e[a][p] * u[p]).sum::<f64>();
-    let dd = |a: usize, b: usize| {
-        let mut v = 0.0;
-        for p in 0..3 {
-            for q in 0..3 {
-                v += e[a][p] * e[b][q] * uu[p][q];
-            }
-        }
-        v
-    };
+    let d = |a: usize| sel[a].1 * u[sel[a].0];
+    let dd = |a: usize, b: usize| sel[a].1 * sel[b].1 * uu[sel[a].0][sel[b].0];
     let (x, y, z) = (0, 1, 2);
     let add = [
         k.k00 * s0,
