@@ -147,6 +147,9 @@ pub(crate) fn row_sum(layout: &EnvLayout, row: &[f32], y: usize) -> Accumulator 
                 &cols.cos2[..],
                 &cols.sincos[..],
             ];
+            if lanes::from_memory(ll.width(), ll.height()) {
+                lanes::touch_lines(row);
+            }
             let mut s = lanes::latlong_sums(row, ll.column_lanes(), exact);
             for ch in 0..3 {
                 s[0][ch] *= cols.dphi;

@@ -22,16 +22,20 @@
 
 use super::{lanes, Accumulator};
 use crate::basis::{self, BasisConsts};
-use crate::layout::CubeLayout;
+use crate::layout::{CubeLayout, Layout};
 
 /// The sums of image row `y` of a cube map laid out as `c`.
 pub(super) fn cube_row(row: &[f32], c: &CubeLayout, y: usize) -> Accumulator {
     let k = basis::consts();
     let f = c.face_size();
+    let touch = lanes::from_memory(c.width(), c.height());
     let mut acc = Accumulator::new();
     for fr in c.face_rows(y) {
         let (w, s, exact, t, omega) = c.lanes_row(fr.jj);
         let px = &row[3 * fr.x0..3 * (fr.x0 + f)];
+        if touch {
+            lanes::touch_lines(px);
+        }
         let sums = lanes::face_sums(px, w, s, exact);
         let sel = selection(&fr.e);
         for ch in 0..3 {

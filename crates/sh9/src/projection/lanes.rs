@@ -102,6 +102,44 @@ fn latlong_block(v: &[f32], t: [&[f32]; 4]) -> [[f32; STEP_FLOATS]; 5] {
     a
 }
 
+/// Floats in a 64-byte cache line.
+const LINE_FLOATS: usize = 16;
+
+/// Pixel bytes above which a map is taken to be read from memory, not from
+/// the last-level cache, and its rows are touched ahead of the kernels
+/// ([`touch_lines`]): 32 MiB, the L3 of the machine of BENCHMARKS.md (8 to
+/// 64 MiB is usual). A map that fits gains nothing from the touch and pays
+/// for its loads (a 1024x512 latlong, 6 MB: about 10% slower).
+const FROM_MEMORY_BYTES: usize = 32 << 20;
+
+/// Whether the rows of a `width x height` RGB f32 map are touched ahead.
+pub(crate) fn from_memory(width: usize, height: usize) -> bool {
+    12 * width * height > FROM_MEMORY_BYTES
+}
+
+/// Loads one float of every cache line of `v` in a tight loop, ahead of a
+/// kernel's arithmetic over it: the loads do not depend on each other, so
+/// the core has many of the row's lines in flight at once and the kernel
+/// then finds them in its cache (the kernels' own loads, spread between
+/// their multiply-adds, keep few in flight: a 4096-wide latlong map read
+/// from memory took twice as long without this). The loaded values have
+/// no part in any result; `black_box` only keeps the loads.
+#[inline(always)]
+pub(crate) fn touch_lines(v: &[f32]) {
+    // Four lines a step into four sums: no chain of additions to wait on.
+    let mut t = [0.0f32; 4];
+    let mut steps = v.chunks_exact(4 * LINE_FLOATS);
+    for c in &mut steps {
+        for (k, tk) in t.iter_mut().enumerate() {
+            *tk += c[k * LINE_FLOATS];
+        }
+    }
+    for c in steps.remainder().chunks(LINE_FLOATS) {
+        t[0] += c[0];
+    }
+    std::hint::black_box(t);
+}
+
 /// The sums over one latlong row of `L` times 1 and the four column tables
 /// (`s[k][channel]`, not yet scaled by the column width): f32 blocks, f64
 /// merge, the last texels in f64 from `exact` (the f64 column integrals).
