@@ -17,6 +17,7 @@ use crate::layout::{EnvLayout, LatLong, Layout};
 
 mod cube_row;
 mod disc;
+mod disc_lanes;
 pub mod lanes;
 mod stream;
 pub use stream::StreamProjector;
@@ -120,7 +121,7 @@ pub fn project_detailed(img: &ImageView, layout: &EnvLayout) -> Result<Projectio
 
 /// [`project_detailed`] with every product and sum in f64 (no f32 lanes):
 /// the reference the f32-lane kernels' error bound ([`lanes`]) is proved
-/// against; slower on latlong and cube maps, the same on the disc layouts.
+/// against; slower than the f32 lanes.
 ///
 /// # Errors
 /// [`Error::ImageLayoutMismatch`] when the image and layout sizes differ.
@@ -136,7 +137,8 @@ pub fn project_f64(img: &ImageView, layout: &EnvLayout) -> Result<Projection, Er
 /// The sums of row `y` of an image laid out as `layout` (`row`: its
 /// `3 * width` floats): the one per-row kernel of [`project_detailed`] and
 /// [`StreamProjector`], so both give the same bits. Latlong and cube rows
-/// go through the f32-lane kernels ([`lanes`]).
+/// go through the f32-lane kernels ([`lanes`]), disc rows through
+/// [`disc_lanes`].
 pub(crate) fn row_sum(layout: &EnvLayout, row: &[f32], y: usize) -> Accumulator {
     match layout {
         EnvLayout::LatLong(ll) => {
@@ -154,7 +156,7 @@ pub(crate) fn row_sum(layout: &EnvLayout, row: &[f32], y: usize) -> Accumulator 
             latlong_row(s, ll, y)
         }
         EnvLayout::Cube(c) => cube_row::cube_row(row, c, y),
-        _ => row_sum_f64(layout, row, y),
+        EnvLayout::Angular(d) | EnvLayout::MirrorBall(d) => disc_lanes::disc_row_lanes(row, d, y),
     }
 }
 

@@ -1,4 +1,4 @@
-//! The f32-lane projection (latlong and cube maps) against the all-f64
+//! The f32-lane projection (latlong, cube and disc maps) against the all-f64
 //! one: within the bound proved in `common::lanes_bound` on real probes and
 //! on synthetic maps built to make f32 sums go wrong, and not equal to it
 //! (so the lanes are really taken).
@@ -56,6 +56,8 @@ fn real_probes_are_within_the_bound() {
         ("polyhaven/venice_sunset_1k.hdr", LayoutKind::LatLong),
         ("cross/grace_cross.hdr", LayoutKind::VCross),
         ("cross/stpeters_cross.hdr", LayoutKind::VCross),
+        ("angular/grace_probe.hdr", LayoutKind::Angular),
+        ("angular/grace_probe.hdr", LayoutKind::MirrorBall),
     ] {
         let path = sh9_testkit::probe(rel);
         let img = sh9_io::load(&path)
@@ -126,6 +128,13 @@ fn adversarial_maps_are_within_the_bound() {
         (LayoutKind::VCross, 3 * 300, 4 * 300),
         (LayoutKind::HCross, 4 * 21, 3 * 21),
         (LayoutKind::Faces, 133, 6 * 133),
+        // Disc sides: whole blocks and a padded step (1000), the centre
+        // column and a short row (301), tiny discs.
+        (LayoutKind::Angular, 1000, 1000),
+        (LayoutKind::Angular, 301, 301),
+        (LayoutKind::MirrorBall, 301, 301),
+        (LayoutKind::MirrorBall, 64, 64),
+        (LayoutKind::Angular, 3, 3),
     ];
     for (kind, w, h) in sizes {
         let l = EnvLayout::new(kind, w, h).unwrap();

@@ -5,7 +5,7 @@
 //! [`super::disc_tables`], the rim in [`super::disc_rim`], the tables of one
 //! quadrant and their rows in [`super::disc_rows`].
 
-use super::disc_rows::DiscTables;
+use super::disc_rows::{DiscTables, PairRow};
 use super::radial::RadialMap;
 use super::{normalize, Layout, LayoutKind, PixelPos};
 use std::sync::Arc;
@@ -51,6 +51,12 @@ impl DiscLayout {
     #[inline]
     pub fn visit_pairs(&self, y: usize, f: impl FnMut(usize, usize, [f32; 3], f64)) {
         self.tables.visit_pairs(y, f)
+    }
+
+    /// Row `y`'s tables as the f32-lane projection reads them.
+    #[inline]
+    pub(crate) fn pair_row(&self, y: usize) -> PairRow<'_> {
+        self.tables.pair_row(y)
     }
 }
 

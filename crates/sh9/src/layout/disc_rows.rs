@@ -21,21 +21,59 @@ use super::radial::{Kernel, RadialMap};
 /// texels), stored as f32 (the input radiance is f32; a unit vector in f32 is
 /// off by at most 6e-8, far below the projection's discretisation error).
 /// Precomputing them takes the radial map out of the projection's inner loop.
+/// The directions are stored one component per array, and the solid angles
+/// once more in f32, for the f32-lane projection (`projection::disc_lanes`).
 #[derive(Debug)]
 pub(crate) struct DiscTables {
     /// Image side.
     pub n: usize,
-    /// Quadrant side, `ceil(n / 2)`.
-    m: usize,
+    /// Entries per quadrant row: the quadrant side `ceil(n / 2)` rounded up
+    /// to a multiple of [`ROW_PAD`], plus [`ROW_PAD`] (zeros past the disc).
+    stride: usize,
     /// `n / 2`: image column `h + q` is quadrant column `q`, image column
     /// `n - 1 - h - q` its mirror image (the same for rows, mirrored).
     h: usize,
-    /// Solid angles of the quadrant, `m x m`, row `q` the rows `Y = +-b`.
+    /// Solid angles of the quadrant, `m x stride`, row `q` the rows `Y = +-b`.
     omega: Vec<f64>,
-    /// Directions of the quadrant (both components `>= 0`), `m x m`.
-    dirs: Vec<[f32; 3]>,
+    /// `omega` rounded to f32 (0 exactly where `omega` is 0).
+    omega32: Vec<f32>,
+    /// Directions of the quadrant (both components `>= 0`), `m x stride`,
+    /// one array per component.
+    dirs: [Vec<f32>; 3],
     /// Per quadrant row, how many of its texels (a prefix) touch the disc.
     len: Vec<usize>,
+    /// Per quadrant row, the solid angle of one image row (every texel of
+    /// the row with a positive solid angle, mirror images included, summed
+    /// in f64 from the centre outwards) and how many such texels it has.
+    row_total: Vec<(f64, u64)>,
+}
+
+/// Padding of the quadrant rows: the f32-lane projection reads its rows in
+/// whole steps of this many texels (past the disc: zero solid angles).
+pub(crate) const ROW_PAD: usize = 8;
+
+/// One row of a disc image as the f32-lane projection reads it: the
+/// quadrant row's tables (a prefix of `len` texels, quadrant column `p` the
+/// image columns `right + p` and `left - p`) and the row's sign of Y.
+pub(crate) struct PairRow<'a> {
+    /// Image column of quadrant column 0 on the right (`x >= 0`) side.
+    pub right: usize,
+    /// Image column of quadrant column 0 on the left side (`== right` for
+    /// the centre column of an odd side).
+    pub left: usize,
+    /// Whether the row is in the bottom half (`Y < 0`: flip the y of every
+    /// direction).
+    pub flip_y: bool,
+    /// Quadrant columns that touch the disc (a prefix of the row).
+    pub len: usize,
+    /// The f64 solid angles (`len` of them), their f32 roundings and the
+    /// x, y and z components of the directions (`x, y >= 0`), the last
+    /// four padded with zeros to a multiple of [`ROW_PAD`] past `len + 1`.
+    pub omega: &'a [f64],
+    pub omega32: &'a [f32],
+    pub dirs: [&'a [f32]; 3],
+    /// The row's total solid angle and its texels with a positive one.
+    pub total: (f64, u64),
 }
 
 impl DiscTables {
@@ -45,20 +83,27 @@ impl DiscTables {
         let centres = Centres::new(n, &k);
         let rim = RimDirs::new(n, &k);
         let (m, h) = (n.div_ceil(2), n / 2);
+        let stride = m.next_multiple_of(ROW_PAD) + ROW_PAD;
         let nf = n as f64;
-        let mut omega = vec![0.0; m * m];
-        let mut dirs = vec![[0.0f32; 3]; m * m];
+        let mut omega = vec![0.0; m * stride];
+        let mut omega32 = vec![0.0f32; m * stride];
+        let z = || vec![0.0f32; m * stride];
+        let mut dirs = [z(), z(), z()];
         let mut len = vec![0usize; m];
+        let mut row_total = vec![(0.0, 0u64); m];
+        let c = stride;
+        let [dx, dy, dz] = &mut dirs;
         let mut rows: Vec<_> = omega
-            .chunks_mut(m.max(1))
-            .zip(dirs.chunks_mut(m.max(1)))
-            .zip(len.iter_mut())
+            .chunks_mut(c)
+            .zip(omega32.chunks_mut(c))
+            .zip(dx.chunks_mut(c).zip(dy.chunks_mut(c)).zip(dz.chunks_mut(c)))
+            .zip(len.iter_mut().zip(row_total.iter_mut()))
             .collect();
         fill_rows(&mut rows, 1, |q, slot| {
-            let ((om, dir), len) = &mut slot[0];
+            let (((om, om32), ((dx, dy), dz)), (len, total)) = &mut slot[0];
             let j = n - 1 - h - q; // the image row of quadrant row q (top half)
             let b = n as i64 - 2 * j as i64 - 1; // Y of its centre, in 1/n
-            for (p, (om, dir)) in om.iter_mut().zip(dir.iter_mut()).enumerate() {
+            for p in 0..m {
                 let i = h + p;
                 let cell = Cell::new(n, i, j);
                 let place = cell.place(n);
@@ -66,23 +111,62 @@ impl DiscTables {
                     break; // so is every texel farther out in this row
                 }
                 **len = p + 1;
-                *om = octant.get(cell);
+                let w = octant.get(cell);
+                om[p] = w;
+                om32[p] = w as f32;
                 let d = match place {
                     Place::Rim => rim.get(i, j),
                     _ => centres.dir(2 * i as i64 + 1 - n as i64, b, nf),
                 };
-                *dir = [d[0] as f32, d[1] as f32, d[2] as f32];
+                (dx[p], dy[p], dz[p]) = (d[0] as f32, d[1] as f32, d[2] as f32);
+                if w > 0.0 {
+                    // The centre column of an odd side is one texel, every
+                    // other quadrant column two.
+                    let k = if p == 0 && n % 2 == 1 { 1 } else { 2 };
+                    total.0 += k as f64 * w;
+                    total.1 += k;
+                }
             }
         });
         drop(rows);
         Self {
             n,
-            m,
+            stride,
             h,
             omega,
+            omega32,
             dirs,
             len,
+            row_total,
         }
+    }
+
+    /// Row `y` for the f32-lane projection ([`PairRow`]).
+    #[inline]
+    pub fn pair_row(&self, y: usize) -> PairRow<'_> {
+        let (q, flip_y) = self.fold_row(y);
+        let r = q * self.stride..(q + 1) * self.stride;
+        let len = self.len[q];
+        PairRow {
+            right: self.h,
+            left: self.n - 1 - self.h,
+            flip_y,
+            len,
+            omega: &self.omega[q * self.stride..q * self.stride + len],
+            omega32: &self.omega32[r.clone()],
+            dirs: [
+                &self.dirs[0][r.clone()],
+                &self.dirs[1][r.clone()],
+                &self.dirs[2][r],
+            ],
+            total: self.row_total[q],
+        }
+    }
+
+    /// The direction of quadrant texel `i` (an index into the tables).
+    #[inline]
+    fn dir_at(&self, i: usize) -> [f32; 3] {
+        [self.dirs[0][i], self.dirs[1][i], self.dirs[2][i]]
     }
 
     /// The quadrant column of image column `x`, and whether x is mirrored.
@@ -109,17 +193,17 @@ impl DiscTables {
     #[inline]
     pub fn solid_angle(&self, x: usize, y: usize) -> f64 {
         let ((p, _), (q, _)) = (self.fold_col(x), self.fold_row(y));
-        self.omega[q * self.m + p]
+        self.omega[q * self.stride + p]
     }
 
     #[inline]
     pub fn direction(&self, x: usize, y: usize) -> Option<[f64; 3]> {
         let ((p, fx), (q, fy)) = (self.fold_col(x), self.fold_row(y));
-        let i = q * self.m + p;
+        let i = q * self.stride + p;
         if self.omega[i] <= 0.0 {
             return None;
         }
-        let d = self.dirs[i];
+        let d = self.dir_at(i);
         let flip = |v: f32, f: bool| if f { -v as f64 } else { v as f64 };
         Some([flip(d[0], fx), flip(d[1], fy), d[2] as f64])
     }
@@ -131,20 +215,23 @@ impl DiscTables {
     pub fn visit_row(&self, y: usize, mut f: impl FnMut(usize, [f32; 3], f64)) {
         let (q, fy) = self.fold_row(y);
         let len = self.len[q];
-        let r = q * self.m..q * self.m + len;
-        let (om, dirs) = (&self.omega[r.clone()], &self.dirs[r]);
+        let (r0, om) = (
+            q * self.stride,
+            &self.omega[q * self.stride..q * self.stride + len],
+        );
         let sy = |v: f32| if fy { -v } else { v };
         // Odd n: quadrant column 0 is the centre column, visited once, unmirrored.
         let first = self.n % 2;
         let left = self.n - 1 - self.h;
         for p in (first..len).rev() {
             if om[p] > 0.0 {
-                let d = dirs[p];
+                let d = self.dir_at(r0 + p);
                 f(left - p, [-d[0], sy(d[1]), d[2]], om[p]);
             }
         }
-        for (p, (&w, d)) in om.iter().zip(dirs).enumerate() {
+        for (p, &w) in om.iter().enumerate() {
             if w > 0.0 {
+                let d = self.dir_at(r0 + p);
                 f(self.h + p, [d[0], sy(d[1]), d[2]], w);
             }
         }
@@ -159,12 +246,15 @@ impl DiscTables {
     pub fn visit_pairs(&self, y: usize, mut f: impl FnMut(usize, usize, [f32; 3], f64)) {
         let (q, fy) = self.fold_row(y);
         let len = self.len[q];
-        let r = q * self.m..q * self.m + len;
-        let (om, dirs) = (&self.omega[r.clone()], &self.dirs[r]);
+        let (r0, om) = (
+            q * self.stride,
+            &self.omega[q * self.stride..q * self.stride + len],
+        );
         let sy = |v: f32| if fy { -v } else { v };
         let left = self.n - 1 - self.h;
-        for (p, (&w, d)) in om.iter().zip(dirs).enumerate() {
+        for (p, &w) in om.iter().enumerate() {
             if w > 0.0 {
+                let d = self.dir_at(r0 + p);
                 f(left - p, self.h + p, [d[0], sy(d[1]), d[2]], w);
             }
         }

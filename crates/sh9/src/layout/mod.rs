@@ -18,6 +18,7 @@ mod radial;
 
 pub use cube::{CubeArrangement, CubeFace, CubeLayout};
 pub use disc::DiscLayout;
+pub(crate) use disc_rows::{PairRow, ROW_PAD};
 pub use latlong::LatLong;
 pub use names::{UnknownLayout, LAYOUT_NAMES};
 pub use radial::RadialMap;
