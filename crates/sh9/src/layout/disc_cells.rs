@@ -108,34 +108,39 @@ impl CellRule {
     pub fn omega_many(&self, u: &[f64], xy2: &[f64], out: &mut [f64]) {
         match self {
             CellRule::Constant(w) => out.fill(*w),
-            CellRule::Series { p, q } => {
-                // LANES texels side by side: independent Horner chains the
-                // compiler keeps in vector registers.
-                let mut oc = out.chunks_exact_mut(LANES);
-                let mut uc = u.chunks_exact(LANES);
-                let mut mc = xy2.chunks_exact(LANES);
-                for ((o, u), m) in (&mut oc).zip(&mut uc).zip(&mut mc) {
-                    let (mut sp, mut sq) = ([0.0; LANES], [0.0; LANES]);
-                    for j in (0..TERMS).rev() {
-                        for l in 0..LANES {
-                            sp[l] = sp[l] * u[l] + p[j];
-                        }
-                    }
-                    for j in (0..TERMS - 4).rev() {
-                        for l in 0..LANES {
-                            sq[l] = sq[l] * u[l] + q[j];
-                        }
-                    }
-                    for l in 0..LANES {
-                        o[l] = sp[l] + m[l] * sq[l];
-                    }
-                }
-                let rest = oc.into_remainder().iter_mut();
-                for ((o, &u), &m) in rest.zip(uc.remainder()).zip(mc.remainder()) {
-                    *o = horner(p, u) + m * horner(q, u);
-                }
+            CellRule::Series { p, q } => series_many(p, q, u, xy2, out),
+        }
+    }
+}
+
+/// `out[i] = P(u[i]) + xy2[i] Q(u[i])`: [`LANES`] texels side by side,
+/// independent Horner chains the compiler keeps in vector registers
+/// (compiled for AVX2 and AVX-512 too, without fused multiply-adds: the
+/// same bits on every CPU).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl+avx2", "x86_64+avx2"))]
+fn series_many(p: &[f64; TERMS], q: &[f64; TERMS - 4], u: &[f64], xy2: &[f64], out: &mut [f64]) {
+    let mut oc = out.chunks_exact_mut(LANES);
+    let mut uc = u.chunks_exact(LANES);
+    let mut mc = xy2.chunks_exact(LANES);
+    for ((o, u), m) in (&mut oc).zip(&mut uc).zip(&mut mc) {
+        let (mut sp, mut sq) = ([0.0; LANES], [0.0; LANES]);
+        for j in (0..TERMS).rev() {
+            for l in 0..LANES {
+                sp[l] = sp[l] * u[l] + p[j];
             }
         }
+        for j in (0..TERMS - 4).rev() {
+            for l in 0..LANES {
+                sq[l] = sq[l] * u[l] + q[j];
+            }
+        }
+        for l in 0..LANES {
+            o[l] = sp[l] + m[l] * sq[l];
+        }
+    }
+    let rest = oc.into_remainder().iter_mut();
+    for ((o, &u), &m) in rest.zip(uc.remainder()).zip(mc.remainder()) {
+        *o = horner(p, u) + m * horner(q, u);
     }
 }
 

@@ -26,14 +26,21 @@ impl RimDirs {
     pub fn new(n: usize, k: &Kernel) -> Self {
         let mut rows = vec![Vec::new(); n.div_ceil(2)];
         fill_rows(&mut rows, 1, |j, slot| {
-            for i in n / 2..n {
+            // From the right edge inwards: past the rim texels every texel
+            // of the row is inside.
+            for i in (n / 2..n).rev() {
                 let cell = Cell::new(n, i, j);
-                if cell.place(n) == Place::Rim {
-                    if let Some(d) = mean_direction(n, cell, k) {
-                        slot[0].push((i, d));
+                match cell.place(n) {
+                    Place::Inside => break,
+                    Place::Outside => {}
+                    Place::Rim => {
+                        if let Some(d) = mean_direction(n, cell, k) {
+                            slot[0].push((i, d));
+                        }
                     }
                 }
             }
+            slot[0].reverse(); // sorted by column
         });
         Self { n, rows }
     }

@@ -12,8 +12,11 @@
 //! table would hold: the projection reads a quarter of the memory and the
 //! layout never writes the other three quarters.
 
+use super::disc_cells::CellRule;
 use super::disc_rim::RimDirs;
-use super::disc_tables::{fill_rows, Cell, Centres, Octant, Place};
+use super::disc_tables::{fill_rows, quadrant_row};
+#[cfg(test)]
+use super::disc_tables::{Cell, Centres, Octant, Place};
 use super::radial::{Kernel, RadialMap};
 
 /// Per-texel tables of a disc layout: exact solid angles and the direction
@@ -77,14 +80,14 @@ pub(crate) struct PairRow<'a> {
 }
 
 impl DiscTables {
+    /// The tables of an `n x n` map of `map`, a quadrant row at a time (in
+    /// parallel with the `parallel` feature; each row is computed alone).
     pub fn new(n: usize, map: RadialMap) -> Self {
         let k = Kernel::new(map);
-        let octant = Octant::new(n, &k);
-        let centres = Centres::new(n, &k);
+        let rule = CellRule::new(n, &k);
         let rim = RimDirs::new(n, &k);
         let (m, h) = (n.div_ceil(2), n / 2);
         let stride = m.next_multiple_of(ROW_PAD) + ROW_PAD;
-        let nf = n as f64;
         let mut omega = vec![0.0; m * stride];
         let mut omega32 = vec![0.0f32; m * stride];
         let z = || vec![0.0f32; m * stride];
@@ -101,24 +104,12 @@ impl DiscTables {
             .collect();
         fill_rows(&mut rows, 1, |q, slot| {
             let (((om, om32), ((dx, dy), dz)), (len, total)) = &mut slot[0];
-            let j = n - 1 - h - q; // the image row of quadrant row q (top half)
-            let b = n as i64 - 2 * j as i64 - 1; // Y of its centre, in 1/n
-            for p in 0..m {
-                let i = h + p;
-                let cell = Cell::new(n, i, j);
-                let place = cell.place(n);
-                if place == Place::Outside {
-                    break; // so is every texel farther out in this row
-                }
-                **len = p + 1;
-                let w = octant.get(cell);
-                om[p] = w;
-                om32[p] = w as f32;
-                let d = match place {
-                    Place::Rim => rim.get(i, j),
-                    _ => centres.dir(2 * i as i64 + 1 - n as i64, b, nf),
-                };
-                (dx[p], dy[p], dz[p]) = (d[0] as f32, d[1] as f32, d[2] as f32);
+            let (l, inside) = quadrant_row(n, q, &k, rule.as_ref(), om);
+            **len = l;
+            let dirs = Dirs { n, q, inside };
+            dirs.fill(&k, &rim, [&mut dx[..l], &mut dy[..l], &mut dz[..l]]);
+            for (p, (&w, w32)) in om.iter().zip(om32.iter_mut()).take(l).enumerate() {
+                *w32 = w as f32;
                 if w > 0.0 {
                     // The centre column of an odd side is one texel, every
                     // other quadrant column two.
@@ -267,6 +258,41 @@ impl DiscTables {
     }
 }
 
+/// The directions of one quadrant row: the centre directions of the
+/// texels inside the disc (the bits of `Centres::dir`, the tests' reference: `u` from the
+/// integer coordinates, the batched radial map), the rim texels' mean
+/// directions.
+struct Dirs {
+    n: usize,
+    q: usize,
+    /// Texels the rim does not cut (a prefix).
+    inside: usize,
+}
+
+impl Dirs {
+    fn fill(&self, k: &Kernel, rim: &RimDirs, out: [&mut [f32]; 3]) {
+        let (n, odd) = (self.n, (self.n % 2) as i64);
+        let (nf, n2) = (n as f64, (n * n) as f64);
+        let b = 2 * self.q as i64 + 1 - odd; // Y of the row's centres, in 1/n
+        let a = |p: usize| 2 * p as i64 + 1 - odd;
+        let u: Vec<f64> = (0..self.inside)
+            .map(|p| (a(p) * a(p) + b * b) as f64 / n2)
+            .collect();
+        let (mut s, mut c) = (vec![0.0; u.len()], vec![0.0; u.len()]);
+        k.radial_many(&u, &mut s, &mut c);
+        let [dx, dy, dz] = out;
+        let j = n - 1 - n / 2 - self.q; // the image row (top half)
+        for p in 0..dx.len() {
+            let d = if p < self.inside {
+                [s[p] * (a(p) as f64 / nf), s[p] * (b as f64 / nf), c[p]]
+            } else {
+                rim.get(n / 2 + p, j)
+            };
+            (dx[p], dy[p], dz[p]) = (d[0] as f32, d[1] as f32, d[2] as f32);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -280,7 +306,7 @@ mod tests {
     #[test]
     fn quadrant_rows_are_the_full_table_bit_for_bit() {
         for map in [RadialMap::Angular, RadialMap::MirrorBall] {
-            for n in [1, 2, 3, 4, 5, 16, 17, 36, 37] {
+            for n in [1, 2, 3, 4, 5, 16, 17, 36, 37, 140, 141, 256] {
                 let t = DiscTables::new(n, map);
                 let k = Kernel::new(map);
                 let octant = Octant::new(n, &k);

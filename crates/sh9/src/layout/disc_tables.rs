@@ -26,7 +26,10 @@
 //! and `Y = +-c` (the disc's 8-fold symmetry) and on the mirrored span
 //! `[-m - 2, -m]`. One table indexed by `(|k|, canonical m)` serves all four
 //! edges of every texel: `(n/2 + 1) x ceil(n/2)` integrals, an eighth of the
-//! `2 n (n + 1)` edges.
+//! `2 n (n + 1)` edges. The table build ([`quadrant_row`]) computes each
+//! texel where it is stored, a quadrant row at a time, from the same
+//! integrals ([`edge_integral`] gives the table's bits), so the shared
+//! edges still cancel bit for bit.
 //!
 //! ## Quadrature and its error bound
 //! Each edge integral is 3-node Gauss-Legendre on pieces of at most 1/64.
@@ -121,13 +124,16 @@ impl Cell {
     }
 }
 
-/// The edge integrals, one per `(|k|, canonical m)` (see the module notes).
+/// The edge integrals, one per `(|k|, canonical m)` (see the module notes):
+/// the tests' reference for `edge_integral` and `quadrant_row`.
+#[cfg(test)]
 pub(super) struct EdgeTable {
     n: usize,
     cols: usize,
     v: Vec<f64>,
 }
 
+#[cfg(test)]
 impl EdgeTable {
     pub fn new(n: usize, k: &Kernel) -> Self {
         let (x, w) = gauss_legendre(EDGE_NODES);
@@ -217,7 +223,7 @@ fn green_omega(n: usize, cell: Cell, place: Place, edge: impl Fn(i64, i64) -> f6
     om.max(0.0)
 }
 
-/// One entry of [`EdgeTable`] computed alone, in the same arithmetic (the
+/// One entry of `EdgeTable` (the tests' table) computed alone, in the same arithmetic (the
 /// same bits: [`Kernel::h`] is [`Kernel::h_many`] lane by lane), for the
 /// few texels the rim cuts when the inside ones take [`CellRule`].
 fn edge_integral(n: usize, k: &Kernel, (x, w): (&[f64], &[f64]), line: i64, start: i64) -> f64 {
@@ -244,7 +250,7 @@ fn split(lo: f64, hi: f64) -> (usize, f64) {
     (pieces, (hi - lo) / pieces as f64)
 }
 
-/// Gauss-Legendre on `[lo, hi]` split as [`EdgeTable`] splits an edge, the
+/// Gauss-Legendre on `[lo, hi]` split as `EdgeTable` splits an edge, the
 /// same arithmetic with any rule (for [`edge_integral`] and the tests).
 fn gauss_pieces(lo: f64, hi: f64, x: &[f64], w: &[f64], f: impl Fn(f64) -> f64) -> f64 {
     let (pieces, step) = split(lo, hi);
@@ -280,12 +286,14 @@ pub(super) fn fill_rows<T: Send>(out: &mut [T], len: usize, f: impl Fn(usize, &m
 /// The solid angles of the texels of the octant `0 <= Y <= X` (canonical
 /// cells, [`Cell::canonical`]), `m x m` with `m = ceil(n / 2)`, indexed by
 /// `((xa + 1) / 2, (ya + 1) / 2)`; every other texel is one of their mirror
-/// images.
+/// images. The tests' reference for [`quadrant_row`] (the previous build).
+#[cfg(test)]
 pub(super) struct Octant {
     m: usize,
     omega: Vec<f64>,
 }
 
+#[cfg(test)]
 impl Octant {
     /// The octant of an `n x n` map of `k`: inside texels by [`CellRule`]
     /// where its bound allows, else (and for the texels the rim cuts) by
@@ -338,8 +346,10 @@ impl Octant {
             let (mut u, mut xy2) = (Vec::with_capacity(inside), Vec::with_capacity(inside));
             for iy in 0..inside {
                 let cy = (cell(iy).ya + 1) as f64 / nf;
+                // (X^2)(Y^2): the same bits for a cell and its transpose
+                // (quadrant_row evaluates both).
                 u.push(cx * cx + cy * cy);
-                xy2.push(cx * cx * cy * cy);
+                xy2.push((cx * cx) * (cy * cy));
             }
             rule.omega_many(&u, &xy2, &mut row[..inside]);
             for (iy, out) in row.iter_mut().enumerate().take(ix + 1).skip(inside) {
@@ -362,16 +372,70 @@ impl Octant {
     }
 }
 
+/// The solid angles of quadrant row `q` (the texels `X >= 0` of the image
+/// rows `Y = +-(2 q + 1 - n % 2) / n`, from the centre out) into `out`,
+/// computed where they are read instead of gathered from an `Octant`
+/// (whose half below the diagonal is a transpose: a cache miss a texel):
+/// the same bits as `Octant::get` (the tests' reference) for the same cells, the rule's `u` and
+/// `X^2 Y^2` being symmetric in X and Y and the rim texels taking the edge
+/// integrals of their canonical cell. Returns how many texels touch the
+/// disc (a prefix) and how many of those the rim does not cut.
+pub(super) fn quadrant_row(
+    n: usize,
+    q: usize,
+    k: &Kernel,
+    rule: Option<&CellRule>,
+    out: &mut [f64],
+) -> (usize, usize) {
+    let odd = (n % 2) as i64;
+    let nf = n as f64;
+    let cell = |p: usize| Cell {
+        xa: 2 * p as i64 - odd,
+        ya: 2 * q as i64 - odd,
+    };
+    let m = n.div_ceil(2);
+    let len = (0..m)
+        .take_while(|&p| cell(p).place(n) != Place::Outside)
+        .count();
+    let inside = (0..len)
+        .take_while(|&p| cell(p).place(n) == Place::Inside)
+        .count();
+    let mut done = 0;
+    if let Some(rule) = rule {
+        let cy = (cell(0).ya + 1) as f64 / nf;
+        let y2 = cy * cy;
+        let (u, xy2): (Vec<f64>, Vec<f64>) = (0..inside)
+            .map(|p| {
+                let cx = (cell(p).xa + 1) as f64 / nf;
+                let x2 = cx * cx;
+                (x2 + y2, x2 * y2)
+            })
+            .unzip();
+        rule.omega_many(&u, &xy2, &mut out[..inside]);
+        done = inside;
+    }
+    let (x, w) = gauss_legendre(EDGE_NODES);
+    for (p, o) in out.iter_mut().enumerate().take(len).skip(done) {
+        let c = cell(p).canonical();
+        let edge = |line, start| edge_integral(n, k, (&x, &w), line, start);
+        *o = green_omega(n, c, c.place(n), edge);
+    }
+    (len, inside)
+}
+
 /// The radial parts `(s, c)` of the centre directions of the octant's
 /// texels (the direction of centre `(X, Y)` is `(s X, s Y, c)`, a function of
 /// `X^2 + Y^2`), `m x m` indexed by `(|a| / 2, |b| / 2)` with `a, b` the
 /// centre's coordinates in `1 / n`, first index the larger: one evaluation
-/// of the map for eight texels.
+/// of the map for eight texels. The tests' reference for the directions of
+/// `disc_rows` (the previous build).
+#[cfg(test)]
 pub(super) struct Centres {
     m: usize,
     sc: Vec<(f64, f64)>,
 }
 
+#[cfg(test)]
 impl Centres {
     pub fn new(n: usize, k: &Kernel) -> Self {
         let m = n.div_ceil(2);

@@ -166,7 +166,10 @@ impl Kernel {
 const LANES: usize = 8;
 
 /// `out[i] = horner(c, u[i])`, the same arithmetic lane by lane (so a batch
-/// gives the bits of the scalar call), evaluated 8 at a time.
+/// gives the bits of the scalar call), evaluated 8 at a time; compiled
+/// for AVX2 and AVX-512 too (the same operations without fused
+/// multiply-adds, so the same bits on every CPU).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl+avx2", "x86_64+avx2"))]
 fn horner_many(c: &[f64; TERMS], u: &[f64], out: &mut [f64]) {
     let mut uc = u.chunks_exact(LANES);
     let mut oc = out.chunks_exact_mut(LANES);
@@ -185,7 +188,8 @@ fn horner_many(c: &[f64; TERMS], u: &[f64], out: &mut [f64]) {
 }
 
 impl Kernel {
-    /// `h` at every `u` of a batch.
+    /// `h` at every `u` of a batch (the tests' edge table).
+    #[cfg(test)]
     pub fn h_many(&self, u: &[f64], out: &mut [f64]) {
         match self.map {
             RadialMap::Angular => horner_many(&self.h, u, out),
