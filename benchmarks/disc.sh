@@ -35,6 +35,10 @@ INPROC=$("$SH9" bench --threads 1,2 --repeats 5)
 HEAD=$(grep -E '^\| map' <<<"$INPROC" || true)
 ROWS=$(grep -E '^\| angular' <<<"$INPROC" || true)
 SEP=$(awk -F'|' '{s = "|"; for (i = 2; i < NF; i++) s = s "---|"; print s}' <<<"$HEAD")
+# The streaming load of both files (what `sh9 coeffs` runs): the decode
+# alone, the streamed projection alone and both, medians of 11: where the
+# end-to-end difference between a disc map and a latlong map goes.
+STREAM=$("$SH9" bench --stream --files "$ANG" "$LAT" --repeats 11 2>/dev/null | sed "s#$SHARED/probes/angular/##; s#$WORK/##")
 [ -n "${SH9_BASE:-}" ] && INBASE=$("$SH9_BASE" bench --threads 1,2 --repeats 5 | grep -E '^\| angular' | sed 's/^| angular/| baseline angular/' || true)
 cat <<MD
 ### Disc layouts against latlong (issue 12 item 2)
@@ -59,4 +63,9 @@ $HEAD
 $SEP
 $ROWS
 ${INBASE:-}
+
+Streaming load (\`sh9 bench --stream\`, medians of 11; "project alone"
+feeds one constant block at every row, on a layout already built):
+
+$STREAM
 MD
