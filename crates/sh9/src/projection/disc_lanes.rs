@@ -12,7 +12,7 @@
 //! The pairs of a row (from the centre outwards; the centre column of an
 //! odd side is one texel, added in f64) go in blocks of [`BLOCK_TEXELS`]
 //! pairs, each in steps of [`LANE_TEXELS`] lanes as in [`super::lanes`]:
-//! each f32 lane adds at most [`TERMS_PER_LANE`] terms before the block's
+//! each f32 lane adds at most [`super::lanes::TERMS_PER_LANE`] terms before the block's
 //! lane sums go to f64, the lanes are folded in lane order at the end of
 //! the row; the tables are zero-padded to whole steps
 //! ([`crate::layout::PairRow`]). The constants, the row's sign of
@@ -20,7 +20,7 @@
 //! applied to the row's f64 sums. No fused multiply-add is used, so every
 //! instruction set gives the same bits.
 //!
-//! ## Error bound (checked in `tests/disc_lanes_bound.rs`)
+//! ## Error bound (checked in `tests/lanes_bound.rs`)
 //! Against [`super::project_f64`] (the same tables, every product in f64):
 //! a term `fl(fl(w) P_i) fl(E)` carries at most 6 roundings: `w` to f32,
 //! at most two products for `P_i`, one subtraction (`x^2 - y^2`, relative
@@ -30,7 +30,7 @@
 //! 1, and a lane's sum of at most `TERMS_PER_LANE` of them by
 //! `g(TERMS_PER_LANE + 5)` of the sum of their magnitudes (Higham,
 //! *Accuracy and Stability of Numerical Algorithms*, 2nd ed., lemma 3.1
-//! and eq. 4.4), the bound of [`super::lanes`] with [`TERM_ROUNDINGS`]:
+//! and eq. 4.4), the bound of [`super::lanes`] with [`super::lanes::TERM_ROUNDINGS`]:
 //! `|L_lm(lanes) - L_lm(f64)| <= g(TERMS_PER_LANE + 5) C_lm F`, `F = sum |L|
 //! dOmega`, `C_lm` = [`super::lanes::bound_factors`] (the `4 k20` from
 //! `3 S_zz - S_1`), plus the f64 roundings of merges and constants (fewer
