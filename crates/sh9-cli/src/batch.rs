@@ -15,6 +15,7 @@ use std::sync::mpsc;
 /// An error of `emit` (standard output failed) stops the workers after the
 /// item each is on and is returned. A panic in `work` is given to `emit` as
 /// `on_panic(index)`, so one bad input never takes the others with it.
+/// A single item runs on the caller's thread (no pool of its own).
 pub fn ordered_parallel<T: Sync, R: Send>(
     items: &[T],
     threads: usize,
@@ -22,6 +23,15 @@ pub fn ordered_parallel<T: Sync, R: Send>(
     on_panic: impl Fn(usize) -> R + Sync,
     mut emit: impl FnMut(R) -> Result<()>,
 ) -> Result<()> {
+    if let [item] = items {
+        // One input runs on this thread: a pool of one worker would keep
+        // the projection's fan-out (a disc layout's tables) off the other
+        // cores, and `EnvArgs::load_options` sees a core to spare for the
+        // decoder.
+        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(item)))
+            .unwrap_or_else(|_| on_panic(0));
+        return emit(r);
+    }
     let next = AtomicUsize::new(0);
     let stop = AtomicBool::new(false);
     let (tx, rx) = mpsc::channel::<(usize, R)>();
@@ -126,6 +136,42 @@ mod tests {
         .unwrap();
         std::panic::set_hook(hook);
         assert_eq!(got, vec![0, 1, -2, 3, 4]);
+    }
+
+    /// One input runs on the caller's thread (so its projection can use the
+    /// global pool), and its panic is still reported, not propagated.
+    #[test]
+    fn one_item_runs_on_the_callers_thread_and_a_panic_is_reported() {
+        let me = std::thread::current().id();
+        let mut got = Vec::new();
+        ordered_parallel(
+            &[7u32],
+            2,
+            |&i| (i, std::thread::current().id() == me),
+            |_| (0, false),
+            |r| {
+                got.push(r);
+                Ok(())
+            },
+        )
+        .unwrap();
+        assert_eq!(got, vec![(7, true)]);
+        let hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let mut got = Vec::new();
+        ordered_parallel(
+            &[1u32],
+            2,
+            |&i| -> i64 { panic!("bad item {i}") },
+            |i| -(i as i64) - 1,
+            |r| {
+                got.push(r);
+                Ok(())
+            },
+        )
+        .unwrap();
+        std::panic::set_hook(hook);
+        assert_eq!(got, vec![-1]);
     }
 
     #[test]

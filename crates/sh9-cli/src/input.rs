@@ -51,15 +51,27 @@ impl Default for EnvArgs {
     }
 }
 
+/// The threads this process may keep busy: the size of rayon's global pool
+/// (`RAYON_NUM_THREADS`, else one per core), read once; `main` reads it
+/// first, on the main thread, so that a worker of another pool (a batch's)
+/// still sees the whole count.
+pub fn total_threads() -> usize {
+    static TOTAL: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *TOTAL.get_or_init(rayon::current_num_threads)
+}
+
 impl EnvArgs {
     /// The loading options these flags say. A streamed file decodes on a
     /// thread of its own only where that thread has a core to itself: not
     /// with one thread (`RAYON_NUM_THREADS=1` means one thread in all), and
-    /// not inside a worker of a batch (`--jsonl` over many files), whose
-    /// workers already keep every core busy (issue 12 item 6).
+    /// not inside a worker of a batch (`--jsonl` over many files) whose
+    /// workers already take every thread (issue 12 item 6).
     pub fn load_options(&self) -> LoadOptions {
-        let spare_core =
-            rayon::current_num_threads() > 1 && rayon::current_thread_index().is_none();
+        let busy = match rayon::current_thread_index() {
+            Some(_) => rayon::current_num_threads(), // a pool's worker
+            None => 1,
+        };
+        let spare_core = total_threads() > busy;
         LoadOptions {
             layout: self.layout,
             exposure: self.exposure,
@@ -167,10 +179,16 @@ pub fn project_streamed(
 ) -> Result<(EnvInput, sh9::projection::Projection)> {
     use sh9::projection::StreamProjector;
     let source = source(path, args)?;
+    let opts = args.load_options();
+    // A file decoding on a thread of its own keeps a core busy: the blocks
+    // are projected on this thread alone, the two overlapping, instead of
+    // the pool's workers taking turns with the decoder (issue 12 item 2).
+    let parallel = !opts.decode_thread;
     let mut proj: Option<StreamProjector> = None;
     let mut fed = Ok(());
-    let env = sh9_io::env::stream_env(source, &args.load_options(), &mut |layout, y0, rows| {
-        let p = proj.get_or_insert_with(|| StreamProjector::new(layout.clone()));
+    let env = sh9_io::env::stream_env(source, &opts, &mut |layout, y0, rows| {
+        let p = proj
+            .get_or_insert_with(|| StreamProjector::new(layout.clone()).with_parallel(parallel));
         if fed.is_ok() {
             fed = p.feed(y0, rows);
         }

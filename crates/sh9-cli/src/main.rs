@@ -80,6 +80,8 @@ fn main() {
     #[cfg(feature = "gpu")]
     sh9_render::prepare_headless_env();
     let cli = Cli::parse();
+    // On the main thread, before any pool of the batch exists.
+    input::total_threads();
     if !matches!(cli.command, Command::View(_)) {
         signals::install();
     }

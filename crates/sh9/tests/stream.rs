@@ -24,12 +24,18 @@ fn streamed(
 ) -> sh9::projection::Projection {
     use sh9::layout::Layout;
     let stride = 3 * l.width();
-    let mut s = StreamProjector::new(l.clone());
-    for &(y0, k) in pieces {
-        s.feed(y0, &data[y0 * stride..(y0 + k) * stride]).unwrap();
-    }
-    assert_eq!(s.missing_rows(), 0);
-    s.finish().unwrap()
+    // On rayon's pool and on this thread alone: the same bits.
+    let [a, b] = [true, false].map(|parallel| {
+        let mut s = StreamProjector::new(l.clone()).with_parallel(parallel);
+        for &(y0, k) in pieces {
+            s.feed(y0, &data[y0 * stride..(y0 + k) * stride]).unwrap();
+        }
+        assert_eq!(s.missing_rows(), 0);
+        s.finish().unwrap()
+    });
+    assert_eq!(a.coeffs.c, b.coeffs.c, "with_parallel(false)");
+    assert_eq!(a.solid_angle_sum, b.solid_angle_sum);
+    a
 }
 
 /// Pieces of `k` rows covering `0..h`, in order or reversed.

@@ -78,7 +78,10 @@ pub fn table(files: &[PathBuf], repeats: usize) -> Result<()> {
         let full = median_ms(repeats, || {
             let mut proj: Option<StreamProjector> = None;
             let _ = stream_env(Source::Path(f), &opts, &mut |layout, y0, rows| {
-                let p = proj.get_or_insert_with(|| StreamProjector::new(layout.clone()));
+                // As `sh9 coeffs` projects (`input::project_streamed`).
+                let p = proj.get_or_insert_with(|| {
+                    StreamProjector::new(layout.clone()).with_parallel(!opts.decode_thread)
+                });
                 let _ = p.feed(y0, rows);
             });
             std::hint::black_box(proj.map(|p| p.finish()));

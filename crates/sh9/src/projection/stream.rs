@@ -25,6 +25,9 @@ pub struct StreamProjector {
     blocks: Vec<Option<Accumulator>>,
     /// Blocks that arrived in part: their rows so far (copied) and which.
     pending: Vec<Pending>,
+    /// Whether the whole blocks of one feed are summed on rayon's pool.
+    #[cfg_attr(not(feature = "parallel"), allow(dead_code))]
+    parallel: bool,
 }
 
 #[derive(Debug)]
@@ -48,7 +51,18 @@ impl StreamProjector {
             height,
             blocks: vec![None; height.div_ceil(ROWS_PER_TASK)],
             pending: Vec::new(),
+            parallel: true,
         }
+    }
+
+    /// Whether the whole blocks of one feed are summed in parallel on
+    /// rayon's pool (`true`, the default, with the `parallel` feature) or
+    /// on the caller's thread alone (`false`: for a caller whose other
+    /// cores are busy decoding the next rows, where the pool's workers
+    /// would only take turns with the decoder). The same bits either way.
+    pub fn with_parallel(mut self, parallel: bool) -> Self {
+        self.parallel = parallel;
+        self
     }
 
     /// The layout the rows are projected as.
@@ -110,9 +124,11 @@ impl StreamProjector {
             (b, block_sum(b, h, f, Accumulator::new, Accumulator::merge))
         };
         #[cfg(feature = "parallel")]
-        let sums: Vec<(usize, Accumulator)> = {
+        let sums: Vec<(usize, Accumulator)> = if self.parallel {
             use rayon::prelude::*;
             whole.par_iter().map(sum).collect()
+        } else {
+            whole.iter().map(sum).collect()
         };
         #[cfg(not(feature = "parallel"))]
         let sums: Vec<(usize, Accumulator)> = whole.iter().map(sum).collect();
