@@ -10,43 +10,12 @@
 //! inside the 1e-5 the issue asks for (the `f32` texel kernel's own bound is
 //! 4e-6 Phi), and the real probe also per normal relative to E itself.
 
+mod common;
+use common::*;
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
 use sh9::reference::{reference_map, Cancelled, Source};
 use sh9::ImageView;
 use std::sync::atomic::{AtomicUsize, Ordering};
-
-fn layout(kind: LayoutKind, size: usize) -> EnvLayout {
-    EnvLayout::with_size(kind, size).unwrap()
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-/// The plain sum `sum_t L_t max(0, n . l_t) dOmega_t` per normal, and
-/// `Phi = sum |L| dOmega` per channel.
-fn plain(img: &ImageView, l: &EnvLayout, normals: &[[f64; 3]]) -> (Vec<[f64; 3]>, [f64; 3]) {
-    let mut e = vec![[0.0; 3]; normals.len()];
-    let mut phi = [0.0; 3];
-    for y in 0..l.height() {
-        for x in 0..l.width() {
-            let (Some(d), w) = (l.texel_direction(x, y), l.texel_solid_angle(x, y)) else {
-                continue;
-            };
-            let p = img.pixel(x, y).map(|v| v as f64);
-            for ch in 0..3 {
-                phi[ch] += p[ch].abs() * w;
-            }
-            for (n, s) in normals.iter().zip(e.iter_mut()) {
-                let c = dot(*n, d).max(0.0) * w;
-                for ch in 0..3 {
-                    s[ch] += c * p[ch];
-                }
-            }
-        }
-    }
-    (e, phi)
-}
 
 /// Largest `|a - b| / Phi` over normals and channels.
 fn worst(a: &[[f64; 3]], b: &[[f64; 3]], phi: [f64; 3]) -> f64 {
@@ -93,23 +62,6 @@ fn rows(img: &ImageView, l: &EnvLayout) -> Source {
     s
 }
 
-/// `f(direction)` at every texel centre of `l` (0 where it has none).
-fn field(l: &EnvLayout, f: impl Fn([f64; 3]) -> [f64; 3]) -> Vec<f32> {
-    let (w, h) = (l.width(), l.height());
-    let mut data = vec![0.0f32; 3 * w * h];
-    for y in 0..h {
-        for x in 0..w {
-            if let Some(d) = l.texel_direction(x, y) {
-                let v = f(d);
-                for ch in 0..3 {
-                    data[3 * (y * w + x) + ch] = v[ch] as f32;
-                }
-            }
-        }
-    }
-    data
-}
-
 /// A smooth positive field, a sharp one-sided lobe, and a signed field.
 fn analytic(d: [f64; 3]) -> [f64; 3] {
     [
@@ -131,10 +83,10 @@ fn rows_match_the_plain_sum_on_analytic_lighting() {
         (LayoutKind::Faces, 12),
     ] {
         let l = layout(kind, size);
-        let data = field(&l, analytic);
+        let data = render(&l, analytic);
         let img = ImageView::new(l.width(), l.height(), &data).unwrap();
         let normals = test_normals(l.width());
-        let (want, phi) = plain(&img, &l, &normals);
+        let (want, phi) = plain_brute(&img, &l, &normals);
         let got = rows(&img, &l).irradiance_at(&normals);
         let err = worst(&got, &want, phi);
         assert!(err < 1e-11, "{kind:?} {size}: worst error {err:e} of Phi");
@@ -160,7 +112,7 @@ fn cube_rows_match_the_plain_sum_for_one_lit_texel_at_face_edges() {
         let mut data = vec![0.0f32; 3 * w * h];
         data[3 * (y * w + x)..3 * (y * w + x) + 3].copy_from_slice(&[1.0, 2.0, 3.0]);
         let img = ImageView::new(w, h, &data).unwrap();
-        let (want, phi) = plain(&img, &l, &normals);
+        let (want, phi) = plain_brute(&img, &l, &normals);
         let got = rows(&img, &l).irradiance_at(&normals);
         let err = worst(&got, &want, phi);
         assert!(err < 1e-11, "texel ({x}, {y}): worst error {err:e} of Phi");
@@ -178,7 +130,7 @@ fn rows_match_the_plain_sum_for_one_lit_texel_at_every_position_of_a_row() {
         let mut data = vec![0.0f32; 3 * w * h];
         data[3 * (y * w + x)..3 * (y * w + x) + 3].copy_from_slice(&[1.0, 2.0, 3.0]);
         let img = ImageView::new(w, h, &data).unwrap();
-        let (want, phi) = plain(&img, &l, &normals);
+        let (want, phi) = plain_brute(&img, &l, &normals);
         let got = rows(&img, &l).irradiance_at(&normals);
         let err = worst(&got, &want, phi);
         assert!(err < 1e-11, "texel ({x}, {y}): worst error {err:e} of Phi");
@@ -215,7 +167,7 @@ fn check_probe(img: &sh9_io::Image, l: &EnvLayout) {
     ] {
         let out = layout(kind, size);
         let (idx, normals) = sh9::reference::map_normals(&out);
-        let (want, phi) = plain(&view, l, &normals);
+        let (want, phi) = plain_brute(&view, l, &normals);
         let map = reference_map(&view, l, &out).unwrap();
         let got: Vec<[f64; 3]> = idx.iter().map(|&i| map[i]).collect();
         assert_eq!(got, src.irradiance_at(&normals));
@@ -264,12 +216,13 @@ fn rows_report_progress_for_every_normal_and_can_cancel() {
 }
 
 #[test]
-fn disc_layouts_take_the_texel_path() {
+fn disc_layouts_take_the_tile_path() {
     for kind in [LayoutKind::Angular, LayoutKind::MirrorBall] {
         let l = layout(kind, 8);
         let data = vec![1.0f32; 3 * l.width() * l.height()];
         let img = ImageView::new(l.width(), l.height(), &data).unwrap();
-        assert_eq!(Source::from_image(&img, &l).unwrap().path(), "texels");
+        assert_eq!(Source::from_image(&img, &l).unwrap().path(), "texel tiles");
+        assert_eq!(Source::texels(&img, &l).unwrap().path(), "texels");
     }
 }
 
@@ -286,7 +239,8 @@ fn cost_counts_rows_for_latlong_and_texels_otherwise() {
         cost(&layout(LayoutKind::VCross, 8), 10),
         10 * 48 * sh9::reference::ROW_STEP_PAIRS
     );
-    // An angular map of 8x8: the texels inside the disc.
+    // An angular map of 8x8: the texels inside the disc (fewer than
+    // TILE_SQRT_PAIRS sqrt(S): tests/brute_tiles.rs has a large disc).
     let ang = layout(LayoutKind::Angular, 8);
     let inside = (0..8 * 8)
         .filter(|i| ang.texel_solid_angle(i % 8, i / 8) > 0.0)

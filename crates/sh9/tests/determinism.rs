@@ -12,15 +12,6 @@ use sh9::projection::project_detailed;
 use sh9::reference::reference_irradiance;
 use sh9::ImageView;
 
-/// Runs `f` on a pool of `n` threads.
-fn on_threads<R: Send>(n: usize, f: impl FnOnce() -> R + Send) -> R {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(n)
-        .build()
-        .unwrap()
-        .install(f)
-}
-
 /// Sizes with several row blocks (the projection sums 16 rows per task)
 /// and a last block that is not full, so a split that depended on the
 /// thread count would show.

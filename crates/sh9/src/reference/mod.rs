@@ -19,13 +19,25 @@
 //!   and its part is two range sums, O(1) per (normal, face row); cost
 //!   O(T 6f) for faces of f x f.
 //! - **disc layouts** (angular, mirror ball: no such structure along a row)
-//!   ([`texels`]): the direct sum over the texels, vectorised in `f32`
-//!   lanes, cost O(T S) for S texels.
+//!   ([`tiles`]): the image in tiles of 8 x 8 texels under a quadtree
+//!   ([`tile_tree`]), each node with the box of its texel directions and
+//!   its texels' `f64` sum `S` of `L dOmega l`; a node whose box lies wholly
+//!   on one side of the great circle `n . l = 0` adds `n . S` or nothing,
+//!   and only the tiles the circle crosses are summed texel by texel, with
+//!   the `f32` kernel of [`texels`]. Cost per normal: the tiles along one
+//!   great circle and the nodes above them, about `sqrt(S)` times a
+//!   constant ([`cost_in_pairs`]).
+//!
+//! [`Source::texels`] keeps the plain sum over every texel ([`texels`]:
+//! vectorised in `f32` lanes, cost O(T S) for S texels), for comparisons
+//! and benchmarks.
 
 pub mod arcs;
 mod blocks;
 pub mod segments;
 pub mod texels;
+mod tile_tree;
+pub mod tiles;
 
 pub use arcs::LatLongRows;
 pub use segments::CubeSegments;
@@ -33,6 +45,7 @@ pub use texels::{
     irradiance_at, irradiance_at_f64, irradiance_at_with, Chunk, Real, Texels, CHUNKS_PER_BLOCK,
     LANES, NORMALS_PER_TASK,
 };
+pub use tiles::{TexelTiles, NORMALS_PER_WALK, RUN_CHUNKS};
 
 use crate::error::Error;
 use crate::image::ImageView;
@@ -58,7 +71,9 @@ pub enum Source {
     LatLong(LatLongRows),
     /// A cube input: face row by face row ([`segments`]).
     Cube(CubeSegments),
-    /// A disc layout: texel by texel ([`texels`]).
+    /// A disc layout: by tiles of texels ([`tiles`]).
+    Tiles(TexelTiles),
+    /// Texel by texel ([`texels`]): [`Source::texels`], the plain sum.
     Texels(Texels<f32>),
 }
 
@@ -72,7 +87,7 @@ impl Source {
         Ok(match layout {
             EnvLayout::LatLong(l) => Source::LatLong(LatLongRows::new(img, l)),
             EnvLayout::Cube(c) => Source::Cube(CubeSegments::new(img, c)),
-            _ => Source::Texels(Texels::from_image(img, layout)?),
+            _ => Source::Tiles(TexelTiles::from_image(img, layout)?),
         })
     }
 
@@ -90,6 +105,7 @@ impl Source {
         match self {
             Source::LatLong(r) => r.len(),
             Source::Cube(c) => c.len(),
+            Source::Tiles(c) => c.len(),
             Source::Texels(t) => t.len(),
         }
     }
@@ -100,11 +116,12 @@ impl Source {
     }
 
     /// The path's name, as outputs report it: `"latlong rows"`, `"cube
-    /// rows"` or `"texels"`.
+    /// rows"`, `"texel tiles"` or `"texels"`.
     pub fn path(&self) -> &'static str {
         match self {
             Source::LatLong(_) => "latlong rows",
             Source::Cube(_) => "cube rows",
+            Source::Tiles(_) => "texel tiles",
             Source::Texels(_) => "texels",
         }
     }
@@ -123,6 +140,7 @@ impl Source {
         match self {
             Source::LatLong(r) => r.irradiance_at_with(normals, progress),
             Source::Cube(c) => c.irradiance_at_with(normals, progress),
+            Source::Tiles(c) => c.irradiance_at_with(normals, progress),
             Source::Texels(t) => irradiance_at_with(t, normals, progress),
         }
     }
@@ -144,11 +162,22 @@ impl Source {
 /// 58, rounded up to a power of two.
 pub const ROW_STEP_PAIRS: u128 = 64;
 
+/// Texel pairs of the direct kernel one normal costs on the tile path, per
+/// `sqrt(S)` of its S input texels (the tiles along a great circle and the
+/// nodes above them grow as the image side): measured 22-28 ms on one
+/// thread for the 512 normals of a 32x16 map from the 1000x1000
+/// `grace_probe.hdr` read as an angular map (S = 787,320), against
+/// 245-340 ms for the plain sum over every texel (load 4-5): 11x, so
+/// `S / 11 = 72,000 = 81 sqrt(S)` pairs a normal; 81 rounded up to a power
+/// of two.
+pub const TILE_SQRT_PAIRS: u128 = 128;
+
 /// The cost of the brute-force sum of an input in `layout` at `normals`
 /// normals, in texel pairs of the direct kernel, on the path
 /// [`Source::from_image`] takes: `normals x H x` [`ROW_STEP_PAIRS`] for a
 /// latlong input of H rows, `normals x 6f x` [`ROW_STEP_PAIRS`] for a cube
-/// of f x f faces, `normals x S` otherwise (S: texels with a solid angle).
+/// of f x f faces, otherwise (disc layouts, by tiles) `normals x min(S,`
+/// [`TILE_SQRT_PAIRS`] `x ceil(sqrt S))` (S: texels with a solid angle).
 /// For limits on a job's size.
 pub fn cost_in_pairs(layout: &EnvLayout, normals: usize) -> u128 {
     let per_normal = match layout {
@@ -159,7 +188,7 @@ pub fn cost_in_pairs(layout: &EnvLayout, normals: usize) -> u128 {
             for y in 0..layout.height() {
                 layout.for_each_in_row(y, &mut |_, _, _| s += 1);
             }
-            s
+            s.min(TILE_SQRT_PAIRS * (s as f64).sqrt().ceil() as u128)
         }
     };
     normals as u128 * per_normal

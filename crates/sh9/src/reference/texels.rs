@@ -169,10 +169,17 @@ impl<T: Real> Builder<T> {
 
 /// The sum over one block of chunks for one normal, in `T`, lane by lane.
 #[inline(always)]
-fn block_sum<T: Real>(n: [T; 3], block: &[Chunk<T>]) -> [f64; 3] {
+pub(super) fn block_sum<T: Real>(n: [T; 3], block: &[Chunk<T>]) -> [f64; 3] {
+    let mut acc = [[T::default(); LANES]; 3];
+    add_chunks(n, block, &mut acc);
+    fold(&acc)
+}
+
+/// Adds `max(0, n . w) L` of every texel of `chunks` to the lane sums `acc`.
+#[inline(always)]
+pub(super) fn add_chunks<T: Real>(n: [T; 3], chunks: &[Chunk<T>], acc: &mut [[T; LANES]; 3]) {
     let zero = T::default();
-    let mut acc = [[zero; LANES]; 3];
-    for c in block {
+    for c in chunks {
         for lane in 0..LANES {
             let d = n[0] * c.w[0][lane] + n[1] * c.w[1][lane] + n[2] * c.w[2][lane];
             let d = if d > zero { d } else { zero };
@@ -181,6 +188,11 @@ fn block_sum<T: Real>(n: [T; 3], block: &[Chunk<T>]) -> [f64; 3] {
             acc[2][lane] = acc[2][lane] + d * c.l[2][lane];
         }
     }
+}
+
+/// The lane sums of each channel added in `f64`, lane 0 first.
+#[inline(always)]
+pub(super) fn fold<T: Real>(acc: &[[T; LANES]; 3]) -> [f64; 3] {
     acc.map(|a| a.iter().fold(0.0f64, |s, v| s + v.to_f64()))
 }
 
@@ -210,6 +222,25 @@ pub fn irradiance_at_with<T: Real>(
     normals: &[[f64; 3]],
     progress: &(dyn Fn(usize) -> bool + Sync),
 ) -> Result<Vec<[f64; 3]>, Cancelled> {
+    by_tasks(normals, NORMALS_PER_TASK, progress, &|ns, o| {
+        task(texels, ns, o)
+    })
+}
+
+/// A task of [`by_tasks`]: E at its normals into its slice of the result.
+pub(super) type NormalTask<'a> = dyn Fn(&[[f64; 3]], &mut [[f64; 3]]) + Sync + 'a;
+
+/// Runs `task` on the normals `per_task` at a time (in parallel
+/// with the feature `parallel`), each task filling its own slice of the
+/// result, so every normal's E is computed the same way on any thread
+/// count; `progress(k)` after each task, and `Err(Cancelled)` (the
+/// remaining tasks skipped) once it returned `false`.
+pub(super) fn by_tasks(
+    normals: &[[f64; 3]],
+    per_task: usize,
+    progress: &(dyn Fn(usize) -> bool + Sync),
+    task: &NormalTask<'_>,
+) -> Result<Vec<[f64; 3]>, Cancelled> {
     let mut out = vec![[0.0; 3]; normals.len()];
     let stop = std::sync::atomic::AtomicBool::new(false);
     let run = |ns: &[[f64; 3]], o: &mut [[f64; 3]]| {
@@ -217,7 +248,7 @@ pub fn irradiance_at_with<T: Real>(
         if stop.load(Relaxed) {
             return;
         }
-        task(texels, ns, o);
+        task(ns, o);
         if !progress(ns.len()) {
             stop.store(true, Relaxed);
         }
@@ -226,15 +257,12 @@ pub fn irradiance_at_with<T: Real>(
     {
         use rayon::prelude::*;
         normals
-            .par_chunks(NORMALS_PER_TASK)
-            .zip(out.par_chunks_mut(NORMALS_PER_TASK))
+            .par_chunks(per_task)
+            .zip(out.par_chunks_mut(per_task))
             .for_each(|(ns, o)| run(ns, o));
     }
     #[cfg(not(feature = "parallel"))]
-    for (ns, o) in normals
-        .chunks(NORMALS_PER_TASK)
-        .zip(out.chunks_mut(NORMALS_PER_TASK))
-    {
+    for (ns, o) in normals.chunks(per_task).zip(out.chunks_mut(per_task)) {
         run(ns, o);
     }
     if stop.into_inner() {

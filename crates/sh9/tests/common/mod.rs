@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use sh9::layout::{EnvLayout, Layout, LayoutKind};
-use sh9::ShCoeffs;
+use sh9::{ImageView, ShCoeffs};
 use std::f64::consts::PI;
 
 /// Fills an image of `layout` with `f(direction)` at texel centres (zero
@@ -128,4 +128,43 @@ pub fn bound_factors() -> [f64; 9] {
     use sh9::basis::{k00, k1, k20, k22, k2_mixed};
     let (a, b, m) = (k00(), k1(), k2_mixed());
     [a, b, b, b, m, m, 4.0 * k20(), m, 2.0 * k22()]
+}
+
+/// Runs `f` on a pool of `n` threads.
+pub fn on_threads<R: Send>(n: usize, f: impl FnOnce() -> R + Send) -> R {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+/// The plain brute-force sum `sum_t L_t max(0, n . l_t) dOmega_t` per
+/// normal, in `f64` from the layout's texel directions and solid angles
+/// (not from `sh9::reference`), and `Phi = sum |L| dOmega` per channel.
+pub fn plain_brute(
+    img: &ImageView,
+    l: &EnvLayout,
+    normals: &[[f64; 3]],
+) -> (Vec<[f64; 3]>, [f64; 3]) {
+    let mut e = vec![[0.0; 3]; normals.len()];
+    let mut phi = [0.0; 3];
+    for y in 0..l.height() {
+        for x in 0..l.width() {
+            let (Some(d), w) = (l.texel_direction(x, y), l.texel_solid_angle(x, y)) else {
+                continue;
+            };
+            let p = img.pixel(x, y).map(|v| v as f64);
+            for ch in 0..3 {
+                phi[ch] += p[ch].abs() * w;
+            }
+            for (n, s) in normals.iter().zip(e.iter_mut()) {
+                let c = dot(*n, d).max(0.0) * w;
+                for ch in 0..3 {
+                    s[ch] += c * p[ch];
+                }
+            }
+        }
+    }
+    (e, phi)
 }
