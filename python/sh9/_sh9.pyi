@@ -224,7 +224,10 @@ def reference_irradiance(image: _Array, layout: Optional[str], normals: _Array, 
     cube maps are summed row by row, O(T H) for T normals and H rows (each
     row's part is a few prefix-sum differences over one run of columns, in
     float64: rounding below about 1e-11 of ``sum |L| dOmega``); disc layouts
-    texel by texel, O(T S) for S texels (about 0.5 ns per pair and core).
+    tile by tile (a tile of 8x8 texels wholly on one side of ``n . l = 0``
+    is one dot product with its float64 sum; the tiles the great circle
+    crosses texel by texel in float32 lanes: rounding below 1.2e-6 of
+    ``sum |L| dOmega``), about O(T sqrt S) for S texels.
 
     ``image``: ``(H, W, 3)`` linear RGB (as for ``project``: float32 read in
     place, float64/float16 converted; NaN/Inf refused unless

@@ -1,8 +1,8 @@
 //! `sh9 irradiance`: an irradiance environment map, from the nine
 //! coefficients (RH2001 eq. 11-12, O(T)) or any number of bands
 //! (`sh9::sh::map`, also the radiance reconstruction), or by the brute-force hemispherical
-//! sum over every input texel (O(T S); latlong and cube inputs row by row,
-//! O(T H)),
+//! sum over every input texel (latlong and cube inputs row by row, O(T H);
+//! disc layouts tile by tile, about O(T sqrt S)),
 //! in any output layout. Also the parts
 //! `sh9 compare` shares: output-layout sizing and limits, the brute-force
 //! run with its progress bar, Ctrl-C handling.
@@ -25,7 +25,7 @@ const EXAMPLES: &str = "Examples:
   sh9 irradiance sky.exr -o irr.png --quantity radiance
   # the sky as 9 bands (81 coefficients) reconstruct it, sum L_lm Y_lm:
   sh9 irradiance sky.exr -o sky9.exr --quantity reconstruction --bands 9
-  # the exact hemispherical sum (latlong and cube inputs: O(T H), discs O(T S)):
+  # the exact hemispherical sum (latlong and cube inputs: O(T H), discs by tiles):
   sh9 irradiance stpeters_cross.hdr -o exact.exr --method brute --size 32
   sh9 irradiance --faces px.hdr nx.hdr py.hdr ny.hdr pz.hdr nz.hdr \\
       -o irr.pfm --out-layout faces";
@@ -39,8 +39,9 @@ pub const MAX_SIZE: usize = 8192;
 /// 8192x4096 (400 MB as f32 RGB).
 pub const MAX_TEXELS: usize = 1 << 25;
 /// Largest brute-force job without `--force`, in texel pairs of the direct
-/// kernel (`sh9::reference::cost_in_pairs`: output texels x input texels,
-/// or for latlong and cube inputs output texels x input rows x 64): 2^36 = 6.9e10,
+/// kernel (`sh9::reference::cost_in_pairs`: for latlong and cube inputs
+/// output texels x input rows x 64, for disc layouts output texels x
+/// min(S, 128 sqrt S) for S input texels): 2^36 = 6.9e10,
 /// on the order of 30 s on two cores (BENCHMARKS.md, section 2).
 pub const BRUTE_BUDGET: u128 = 1 << 36;
 
@@ -50,7 +51,8 @@ pub enum Method {
     /// From the nine coefficients: E(n) = n^T M n (RH2001 eq. 11-12), O(T).
     Sh,
     /// The exact sum over every input texel of L max(n.l, 0) dOmega: O(T H)
-    /// for latlong and cube inputs (row by row), O(T S) for disc layouts.
+    /// for latlong and cube inputs (row by row), by tiles for disc layouts
+    /// (whole tiles on one side of n.l = 0 at once).
     Brute,
 }
 
@@ -84,7 +86,7 @@ pub struct Args {
 
     /// sh: from the nine coefficients (fast); brute: the exact
     /// hemispherical sum over every input texel (O(T H) for latlong and
-    /// cube inputs, row by row; O(T S) texel by texel for disc layouts; refused
+    /// cube inputs, row by row; tile by tile for disc layouts; refused
     /// beyond a cost of 2^36 texel pairs unless --force).
     #[arg(long, value_enum, default_value_t = Method::Sh)]
     pub method: Method,
