@@ -531,17 +531,19 @@ fn help_starts_with_examples() {
 #[cfg(unix)]
 #[test]
 fn ctrl_c_stops_the_exact_sum_and_writes_nothing() {
-    // A brute-force job of 32768 x 785,000 texel pairs (an angular map
-    // takes the texel-by-texel path; about 10 s even in a release build on
-    // two idle cores), interrupted after 2 s with SIGINT: the process ends
-    // at once, the command exits 130 saying so, and no file (output or
-    // temporary) is left. (Latlong and cube inputs are summed row by row,
-    // too fast to stop.)
+    // A brute-force job of 524,288 normals (a 1024x512 map) over the
+    // 787,000 texels of an angular map (tile by tile: about 40 ms of CPU
+    // per 512 normals, so about 10 s in a release build on two idle cores;
+    // 5.96e10 texel pairs by `cost_in_pairs`, inside the 2^36 budget),
+    // interrupted after 2 s with SIGINT: the process ends at once, the
+    // command exits 130 saying so, and no file (output or temporary) is
+    // left. (Latlong and cube inputs are summed row by row, too fast to
+    // stop.)
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("exact.exr");
     let child = std::process::Command::new(env!("CARGO_BIN_EXE_sh9"))
         .args(["irradiance", s(&probe("angular/grace_probe.hdr"))])
-        .args(["-o", s(&out), "--method", "brute", "--size", "128"])
+        .args(["-o", s(&out), "--method", "brute", "--size", "512"])
         .stderr(std::process::Stdio::piped())
         .stdout(std::process::Stdio::piped())
         .spawn()
