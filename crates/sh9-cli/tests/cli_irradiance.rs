@@ -534,7 +534,7 @@ fn ctrl_c_stops_the_exact_sum_and_writes_nothing() {
     // A brute-force job of 524,288 normals (a 1024x512 map) over the
     // 787,000 texels of an angular map (tile by tile: about 40 ms of CPU
     // per 512 normals, so about 10 s in a release build on two idle cores;
-    // 5.96e10 texel pairs by `cost_in_pairs`, inside the 2^36 budget),
+    // 6.71e10 texel pairs by `cost_in_pairs`, inside the 2^36 budget),
     // interrupted after 2 s with SIGINT: the process ends at once, the
     // command exits 130 saying so, and no file (output or temporary) is
     // left. (Latlong and cube inputs are summed row by row, too fast to

@@ -239,11 +239,8 @@ fn cost_counts_rows_for_latlong_and_texels_otherwise() {
         cost(&layout(LayoutKind::VCross, 8), 10),
         10 * 48 * sh9::reference::ROW_STEP_PAIRS
     );
-    // An angular map of 8x8: the texels inside the disc (fewer than
-    // TILE_SQRT_PAIRS sqrt(S): tests/brute_tiles.rs has a large disc).
+    // An angular map of 8x8: its 64 pixels (fewer than TILE_SQRT_PAIRS
+    // sqrt(64); tests/brute_tiles.rs has a large disc).
     let ang = layout(LayoutKind::Angular, 8);
-    let inside = (0..8 * 8)
-        .filter(|i| ang.texel_solid_angle(i % 8, i / 8) > 0.0)
-        .count() as u128;
-    assert_eq!(cost(&ang, 10), 10 * inside);
+    assert_eq!(cost(&ang, 10), 10 * 64);
 }

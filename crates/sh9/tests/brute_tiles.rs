@@ -206,17 +206,12 @@ fn tiles_report_progress_for_every_normal_and_can_cancel() {
 }
 
 #[test]
-fn cost_of_a_large_disc_grows_as_the_square_root_of_its_texels() {
-    // 1000 x 1000 angular: S texels in the disc, TILE_SQRT_PAIRS ceil(sqrt S)
-    // a normal (far below S); a 16 x 16 disc: S (the smaller).
-    for (size, large) in [(1000usize, true), (16, false)] {
-        let l = layout(LayoutKind::Angular, size);
-        let s = (0..size * size)
-            .filter(|i| l.texel_solid_angle(i % size, i / size) > 0.0)
-            .count() as u128;
-        let per = TILE_SQRT_PAIRS * (s as f64).sqrt().ceil() as u128;
-        let want = if large { per } else { s };
-        assert_eq!(want, per.min(s));
-        assert_eq!(cost_in_pairs(&l, 10), 10 * want);
-    }
+fn cost_of_a_large_disc_grows_as_the_square_root_of_its_pixels() {
+    // 1000 x 1000 angular: TILE_SQRT_PAIRS x 1000 a normal (below the
+    // 10^6 pixels, and above the 787k texels' 128 x 888: an upper bound);
+    // a 16 x 16 disc: its 256 pixels (the smaller).
+    let l = layout(LayoutKind::Angular, 1000);
+    assert_eq!(cost_in_pairs(&l, 10), 10 * TILE_SQRT_PAIRS * 1000);
+    let l = layout(LayoutKind::Angular, 16);
+    assert_eq!(cost_in_pairs(&l, 10), 10 * 256);
 }

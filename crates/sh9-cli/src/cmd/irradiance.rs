@@ -41,7 +41,7 @@ pub const MAX_TEXELS: usize = 1 << 25;
 /// Largest brute-force job without `--force`, in texel pairs of the direct
 /// kernel (`sh9::reference::cost_in_pairs`: for latlong and cube inputs
 /// output texels x input rows x 64, for disc layouts output texels x
-/// min(S, 128 sqrt S) for S input texels): 2^36 = 6.9e10,
+/// min(P, 128 sqrt P) for P input pixels): 2^36 = 6.9e10,
 /// on the order of 30 s on two cores (BENCHMARKS.md, section 2).
 pub const BRUTE_BUDGET: u128 = 1 << 36;
 

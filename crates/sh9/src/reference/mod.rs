@@ -176,19 +176,18 @@ pub const TILE_SQRT_PAIRS: u128 = 128;
 /// normals, in texel pairs of the direct kernel, on the path
 /// [`Source::from_image`] takes: `normals x H x` [`ROW_STEP_PAIRS`] for a
 /// latlong input of H rows, `normals x 6f x` [`ROW_STEP_PAIRS`] for a cube
-/// of f x f faces, otherwise (disc layouts, by tiles) `normals x min(S,`
-/// [`TILE_SQRT_PAIRS`] `x ceil(sqrt S))` (S: texels with a solid angle).
-/// For limits on a job's size.
+/// of f x f faces, otherwise (disc layouts, by tiles) `normals x min(P,`
+/// [`TILE_SQRT_PAIRS`] `x ceil(sqrt P))` for an image of P pixels (an upper
+/// bound of the S texels with a solid angle, a disc's corners included,
+/// so that the limit needs no walk over the layout's texels: 13% above
+/// the count of S for a 1000x1000 disc). For limits on a job's size.
 pub fn cost_in_pairs(layout: &EnvLayout, normals: usize) -> u128 {
     let per_normal = match layout {
         EnvLayout::LatLong(l) => l.height() as u128 * ROW_STEP_PAIRS,
         EnvLayout::Cube(c) => 6 * c.face_size() as u128 * ROW_STEP_PAIRS,
         _ => {
-            let mut s = 0u128;
-            for y in 0..layout.height() {
-                layout.for_each_in_row(y, &mut |_, _, _| s += 1);
-            }
-            s.min(TILE_SQRT_PAIRS * (s as f64).sqrt().ceil() as u128)
+            let p = layout.width() as u128 * layout.height() as u128;
+            p.min(TILE_SQRT_PAIRS * (p as f64).sqrt().ceil() as u128)
         }
     };
     normals as u128 * per_normal
