@@ -3,8 +3,10 @@
 # of the same pixel count, end to end: `sh9 coeffs`, `sh9 irradiance` from
 # the nine coefficients and by the brute-force sum. Goal: within 1.5x.
 # Usage: bash benchmarks/disc.sh   (RUNS=N for more runs; SH9_BASE=an older
-# sh9 binary adds its `coeffs` on both disc maps as a baseline, timed in the
-# same rounds; prints Markdown). About 2-3 minutes with RUNS=7.
+# sh9 binary adds its `coeffs` and its brute force on both disc maps as a
+# baseline, timed in the same rounds, e.g. a build from before the disc
+# brute force went tile by tile, session 5; prints Markdown). About 2-3
+# minutes with RUNS=7.
 source "$(dirname "$0")/common.sh"
 build_release
 ANG="$SHARED/probes/angular/grace_probe.hdr"           # 1000 x 1000
@@ -16,6 +18,8 @@ for _ in $(seq "$RUNS"); do
     if [ -n "${SH9_BASE:-}" ]; then
         time_cmd base_ang "$SH9_BASE" coeffs "$ANG"
         time_cmd base_ball "$SH9_BASE" coeffs --layout mirrorball "$ANG"
+        time_cmd base_brute_ang "$SH9_BASE" irradiance "$ANG" --method brute --size 16 -o "$WORK/b4.exr"
+        time_cmd base_brute_ball "$SH9_BASE" irradiance --layout mirrorball "$ANG" --method brute --size 16 -o "$WORK/b5.exr"
     fi
     time_cmd coeffs_ang "$SH9" coeffs "$ANG"
     time_cmd coeffs_ball "$SH9" coeffs --layout mirrorball "$ANG"
@@ -36,6 +40,11 @@ HEAD=$(grep -E '^\| map' <<<"$INPROC" || true)
 ROWS=$(grep -E '^\| angular' <<<"$INPROC" || true)
 SEP=$(awk -F'|' '{s = "|"; for (i = 2; i < NF; i++) s = s "---|"; print s}' <<<"$HEAD")
 [ -n "${SH9_BASE:-}" ] && INBASE=$("$SH9_BASE" bench --threads 1,2 --repeats 5 | grep -E '^\| angular' | sed 's/^| angular/| baseline angular/' || true)
+# The baseline binary's rows (each starts a new table line when present).
+if [ -n "${SH9_BASE:-}" ]; then
+    BASE_COEFFS=$'\n'"| \`sh9 coeffs\`, baseline binary \`$SH9_BASE\` | $(stats base_ang) | $(stats base_ball) | | new / baseline: angular $(ratio coeffs_ang base_ang); ball $(ratio coeffs_ball base_ball) |"
+    BASE_BRUTE=$'\n'"| \`sh9 irradiance --method brute --size 16\`, baseline binary | $(stats base_brute_ang) | $(stats base_brute_ball) | | new / baseline: angular $(ratio brute_ang base_brute_ang); ball $(ratio brute_ball base_brute_ball) |"
+fi
 cat <<MD
 ### Disc layouts against latlong (issue 12 item 2)
 
@@ -47,10 +56,9 @@ layout); latlong: \`stpeters_latlong_1500x750.hdr\` box-resampled to
 
 | command | angular ms (min, median) | mirror ball ms | latlong ms | disc / latlong (median, min) |
 |---|---|---|---|---|
-| \`sh9 coeffs\` | $(stats coeffs_ang) | $(stats coeffs_ball) | $(stats coeffs_lat) | angular $(ratio coeffs_ang coeffs_lat); ball $(ratio coeffs_ball coeffs_lat) |
-$( [ -n "${SH9_BASE:-}" ] && echo "| \`sh9 coeffs\`, baseline binary \`$SH9_BASE\` | $(stats base_ang) | $(stats base_ball) | | new / baseline: angular $(ratio coeffs_ang base_ang); ball $(ratio coeffs_ball base_ball) |" )
+| \`sh9 coeffs\` | $(stats coeffs_ang) | $(stats coeffs_ball) | $(stats coeffs_lat) | angular $(ratio coeffs_ang coeffs_lat); ball $(ratio coeffs_ball coeffs_lat) |${BASE_COEFFS:-}
 | \`sh9 irradiance -o irr.exr\` (from the nine) | $(stats irr_ang) | $(stats irr_ball) | $(stats irr_lat) | angular $(ratio irr_ang irr_lat); ball $(ratio irr_ball irr_lat) |
-| \`sh9 irradiance --method brute --size 16\` | $(stats brute_ang) | $(stats brute_ball) | $(stats brute_lat) | angular $(ratio brute_ang brute_lat); ball $(ratio brute_ball brute_lat) |
+| \`sh9 irradiance --method brute --size 16\` | $(stats brute_ang) | $(stats brute_ball) | $(stats brute_lat) | angular $(ratio brute_ang brute_lat); ball $(ratio brute_ball brute_lat) |${BASE_BRUTE:-}
 
 In process (\`sh9 bench\`, synthetic 1000x1000 angular map, medians of 5;
 "layout build" is the solid-angle and direction tables):
