@@ -20,7 +20,7 @@
 //!   O(T 6f) for faces of f x f.
 //! - **disc layouts** (angular, mirror ball: no such structure along a row)
 //!   ([`tiles`]): the image in tiles of 8 x 8 texels under a quadtree
-//!   ([`tile_tree`]), each node with the box of its texel directions and
+//!   (`tile_tree`), each node with the box of its texel directions and
 //!   its texels' `f64` sum `S` of `L dOmega l`; a node whose box lies wholly
 //!   on one side of the great circle `n . l = 0` adds `n . S` or nothing,
 //!   and only the tiles the circle crosses are summed texel by texel, with

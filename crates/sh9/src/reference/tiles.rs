@@ -6,7 +6,7 @@
 //!
 //! ## Why a whole tile is one dot product
 //! `E(n) = sum_t L_t dOmega_t max(0, n . l_t)`. Cut the image into tiles
-//! of 8 x 8 texels under a quadtree ([`super::tile_tree`]); each node
+//! of 8 x 8 texels under a quadtree (`tile_tree`); each node
 //! holds the box `[lo_k, hi_k]` (k = x, y, z) of its texels' unit
 //! directions and their sum `S = sum_t L_t dOmega_t l_t` (a 3-vector per
 //! channel, `f64`). For every direction `l` in the box,
@@ -16,7 +16,7 @@
 //! `sum_t L_t dOmega_t (n . l_t) = n . S`; if `hi_n < 0` it adds nothing.
 //! Otherwise its children are tried, and a straddled tile is summed texel
 //! by texel with the `f32` kernel of [`super::texels`]
-//! ([`super::texels::add_chunks`]). Away from the great circle whole
+//! (`texels::add_chunks`). Away from the great circle whole
 //! subtrees go at once, so a normal costs about the tiles along one great
 //! circle (about 300 of the 12,300 tiles of a 1000 x 1000 disc) plus the
 //! nodes above them, against every texel for the plain sum.
