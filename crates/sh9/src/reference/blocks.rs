@@ -8,6 +8,7 @@
 use super::Cancelled;
 
 /// Normals per parallel task within a block.
+#[cfg(feature = "parallel")]
 const NORMALS_PER_TASK: usize = 64;
 
 /// An input summed row by row from per-row tables.
