@@ -31,9 +31,14 @@ done
 # peak RSS (KB) to LABEL.m.
 timed() {
     local label="$1"; shift
+    # Wall time from the clock in ns (time's %e has 10 ms steps: 2-4% of a
+    # run here); time still gives the CPU time and the peak.
+    local t0 t1
+    t0=$(date +%s%N)
     /usr/bin/time -f '%e %U %S %M' -o "$WORK/time.out" "$@" > /dev/null 2>&1
-    read -r wall user sys rss < "$WORK/time.out"
-    echo "$wall" >> "$WORK/$label.t"
+    t1=$(date +%s%N)
+    read -r _ user sys rss < "$WORK/time.out"
+    echo "($t1 - $t0) / 1000000000" | bc -l >> "$WORK/$label.t"
     echo "$user + $sys" | bc -l >> "$WORK/$label.c"
     echo "$rss" >> "$WORK/$label.m"
 }

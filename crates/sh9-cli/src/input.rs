@@ -180,10 +180,11 @@ pub fn project_streamed(
     use sh9::projection::StreamProjector;
     let source = source(path, args)?;
     let opts = args.load_options();
-    // A file decoding on a thread of its own keeps a core busy: the blocks
-    // are projected on this thread alone, the two overlapping, instead of
-    // the pool's workers taking turns with the decoder (issue 12 item 2).
-    let parallel = !opts.decode_thread;
+    // The other cores are busy, decoding this file (its decoder thread) or
+    // projecting other files (a batch's workers): the blocks are projected
+    // on this thread alone, instead of the pool's workers taking turns with
+    // the decoder or stealing from each other (issue 12 items 2 and 6).
+    let parallel = false;
     let mut proj: Option<StreamProjector> = None;
     let mut fed = Ok(());
     let env = sh9_io::env::stream_env(source, &opts, &mut |layout, y0, rows| {

@@ -279,8 +279,13 @@ pub(crate) fn rows_reduce_with<T: Send>(
     merge: impl Fn(T, T) -> T + Sync,
 ) -> T {
     use rayon::prelude::*;
+    // One block per task: rayon's adaptive split leaves a thread with a
+    // quarter of the rows it cannot split again unless stolen, so rows of
+    // unequal work (the middle band of a cross has three faces, a disc's
+    // middle rows its longest chords) left two threads at 1.5x one.
     let blocks: Vec<T> = (0..h.div_ceil(ROWS_PER_TASK))
         .into_par_iter()
+        .with_max_len(1)
         .map(|b| block_sum(b, h, &f, &zero, &merge))
         .collect();
     blocks.into_iter().fold(zero(), &merge)
