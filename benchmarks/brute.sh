@@ -9,7 +9,8 @@
 # quarter of them and scales the time: quicker, but a session-4 run showed
 # the scaled time 2.2x numpy's full run, per-chunk overheads not being
 # linear in the normals). Also sh9's other two paths: a cross (face rows)
-# and an angular map (texel by texel).
+# and an angular map (tile by tile: one sum for each tile wholly lit,
+# the texels of the tiles a normal's great circle crosses).
 # Usage: bash benchmarks/brute.sh   (RUNS=N; needs .venv with numpy; prints Markdown)
 source "$(dirname "$0")/common.sh"
 RUNS="${RUNS:-5}"
@@ -77,6 +78,6 @@ $(row d "128x64 from 2048x1024")
 sh9's other exact paths, 64x32 outputs, whole process (min, median):
 a cube input summed face row by face row (\`sh9::reference::segments\`),
 \`grace_cross.hdr\` resampled to 768x1024 (6 x 256^2 texels): $(stats sh9_cross) ms;
-a disc layout summed texel by texel (\`sh9::reference::texels\`),
+a disc layout summed tile by tile (\`sh9::reference::tiles\`),
 \`grace_probe.hdr\` (angular, 1000x1000, 785k texels in the disc): $(stats sh9_ang) ms.
 MD
