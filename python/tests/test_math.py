@@ -55,10 +55,10 @@ def test_constant_environment(layout: str) -> None:
     img = np.broadcast_to(c, (h, w, 3)).copy()
     coeffs = sh9.project(img, layout=layout)
     c64 = c.astype(np.float64)
-    # Latlong and cube maps are summed in f32 lanes: each value may also be
-    # off by their proven bound (F = 4 pi c here); disc layouts are f64.
-    lanes = layout not in ("angular", "mirrorball")
-    bound = G21 * C_LM[:, None] * (4 * math.pi * c64)[None, :] if lanes else np.zeros((9, 3))
+    # Every layout is summed in f32 lanes (disc layouts too, since issue 12's
+    # disc kernel): each value may also be off by their proven bound
+    # (F = 4 pi c here).
+    bound = G21 * C_LM[:, None] * (4 * math.pi * c64)[None, :]
     # The texel solid angles are exact and sum to 4 pi (to rounding), so
     # L00 = c sqrt(4 pi) to 1e-10.
     want = c64 * math.sqrt(4 * math.pi)

@@ -25,7 +25,7 @@ const EXAMPLES: &str = "Examples:
   sh9 irradiance sky.exr -o irr.png --quantity radiance
   # the sky as 9 bands (81 coefficients) reconstruct it, sum L_lm Y_lm:
   sh9 irradiance sky.exr -o sky9.exr --quantity reconstruction --bands 9
-  # the exact hemispherical sum (latlong and cube inputs: O(T H), discs by tiles):
+  # the exact hemispherical sum (by rows for latlong and cube, tiles for discs):
   sh9 irradiance stpeters_cross.hdr -o exact.exr --method brute --size 32
   sh9 irradiance --faces px.hdr nx.hdr py.hdr ny.hdr pz.hdr nz.hdr \\
       -o irr.pfm --out-layout faces";
