@@ -39,7 +39,7 @@
 //! f32 term is at most `2 |L|max w`, and a lane's 16 pairs span under 1 sr.
 //! The solid angle and the texel count of a row are the tables' f64 totals.
 
-use super::lanes::{BLOCK_TEXELS, LANE_TEXELS};
+use super::lanes::{fold, widen, Lane, WideLanes, BLOCK_TEXELS, LANE_TEXELS};
 use super::Accumulator;
 use crate::basis::{self, N_COEFFS};
 use crate::layout::{DiscLayout, PairRow, ROW_PAD};
@@ -47,7 +47,6 @@ use crate::layout::{DiscLayout, PairRow, ROW_PAD};
 // The tables' padding is whole steps.
 const _: () = assert!(ROW_PAD.is_multiple_of(LANE_TEXELS));
 
-type Lane = [f32; LANE_TEXELS];
 /// One block of pairs, one plane per channel.
 type Planes = [[f32; BLOCK_TEXELS]; 3];
 
@@ -155,7 +154,7 @@ pub(super) fn disc_row_lanes(row: &[f32], disc: &DiscLayout, y: usize) -> Accumu
     let first = usize::from(r.left == r.right && r.len > 0);
     // Whole steps over the pairs; the tables are zero-padded past them.
     let end = first + (r.len - first).next_multiple_of(LANE_TEXELS);
-    let mut wide = [[[0.0f64; LANE_TEXELS]; N_COEFFS]; 3];
+    let mut wide: WideLanes<N_COEFFS> = [[[0.0; LANE_TEXELS]; N_COEFFS]; 3];
     let (mut e, mut o) = ([[0.0f32; BLOCK_TEXELS]; 3], [[0.0f32; BLOCK_TEXELS]; 3]);
     let mut b0 = first;
     while b0 < end {
@@ -172,23 +171,10 @@ pub(super) fn disc_row_lanes(row: &[f32], disc: &DiscLayout, y: usize) -> Accumu
                 &r.dirs[2][b0..b1],
             ],
         );
-        for (wc, pc) in wide.iter_mut().zip(part.iter()) {
-            for (wk, pk) in wc.iter_mut().zip(pc.iter()) {
-                for l in 0..LANE_TEXELS {
-                    wk[l] += pk[l] as f64;
-                }
-            }
-        }
+        widen(&mut wide, &part);
         b0 = b1;
     }
-    let mut s = [[0.0f64; 3]; N_COEFFS];
-    for (ch, wc) in wide.iter().enumerate() {
-        for (i, wk) in wc.iter().enumerate() {
-            for &v in wk {
-                s[i][ch] += v;
-            }
-        }
-    }
+    let mut s = fold(&wide);
     if first == 1 && r.omega32[0] != 0.0 {
         let v: [f64; 3] = std::array::from_fn(|c| row[3 * r.right + c] as f64);
         let d = [r.dirs[0][0], r.dirs[1][0], r.dirs[2][0]];

@@ -190,7 +190,36 @@ pub(crate) fn latlong_sums(row: &[f32], t: &ColumnLanes, exact: [&[f64]; 4]) -> 
 /// `sum L w1 s`, `sum L w2`, `sum L w2 s`, `sum L w2 s^2`.
 pub(crate) type FaceSums = [[f64; 3]; 6];
 
-type Lane = [f32; LANE_TEXELS];
+pub(super) type Lane = [f32; LANE_TEXELS];
+
+/// The f64 lane sums of `K` sums per channel (`[channel][sum][lane]`).
+pub(super) type WideLanes<const K: usize> = [[[f64; LANE_TEXELS]; K]; 3];
+
+/// Adds one block's f32 lane sums to the f64 ones (each conversion exact).
+#[inline(always)]
+pub(super) fn widen<const K: usize>(wide: &mut WideLanes<K>, part: &[[Lane; K]; 3]) {
+    for (wc, pc) in wide.iter_mut().zip(part.iter()) {
+        for (wk, pk) in wc.iter_mut().zip(pc.iter()) {
+            for i in 0..LANE_TEXELS {
+                wk[i] += pk[i] as f64;
+            }
+        }
+    }
+}
+
+/// Folds the lanes of each sum in lane order: `out[sum][channel]`.
+#[inline(always)]
+pub(super) fn fold<const K: usize>(wide: &WideLanes<K>) -> [[f64; 3]; K] {
+    let mut out = [[0.0f64; 3]; K];
+    for (ch, wc) in wide.iter().enumerate() {
+        for (k, wk) in wc.iter().enumerate() {
+            for &x in wk {
+                out[k][ch] += x;
+            }
+        }
+    }
+    out
+}
 
 #[inline(always)]
 fn mul(a: &Lane, b: &Lane) -> Lane {
@@ -276,23 +305,10 @@ pub(crate) fn face_sums(px: &[f32], w: [&[f32]; 3], s: &[f32], exact: [&[f64]; 3
             [&w[0][b0..b1], &w[1][b0..b1], &w[2][b0..b1]],
             &s[b0..b1],
         );
-        for (wc, pc) in wide.iter_mut().zip(part.iter()) {
-            for (wk, pk) in wc.iter_mut().zip(pc.iter()) {
-                for i in 0..LANE_TEXELS {
-                    wk[i] += pk[i] as f64;
-                }
-            }
-        }
+        widen(&mut wide, &part);
         b0 = b1;
     }
-    let mut out: FaceSums = [[0.0; 3]; 6];
-    for (ch, wc) in wide.iter().enumerate() {
-        for (k, wk) in wc.iter().enumerate() {
-            for &x in wk {
-                out[k][ch] += x;
-            }
-        }
-    }
+    let mut out: FaceSums = fold(&wide);
     let [omega, len, cs] = exact;
     for i in whole..f {
         let (w0, w1) = (omega[i], omega[i] * len[i]);
