@@ -184,12 +184,11 @@ pub fn project_streamed(
     // projecting other files (a batch's workers): the blocks are projected
     // on this thread alone, instead of the pool's workers taking turns with
     // the decoder or stealing from each other (issue 12 items 2 and 6).
-    let parallel = false;
     let mut proj: Option<StreamProjector> = None;
     let mut fed = Ok(());
     let env = sh9_io::env::stream_env(source, &opts, &mut |layout, y0, rows| {
-        let p = proj
-            .get_or_insert_with(|| StreamProjector::new(layout.clone()).with_parallel(parallel));
+        let p =
+            proj.get_or_insert_with(|| StreamProjector::new(layout.clone()).with_parallel(false));
         if fed.is_ok() {
             fed = p.feed(y0, rows);
         }

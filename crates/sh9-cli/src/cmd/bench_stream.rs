@@ -80,7 +80,7 @@ pub fn table(files: &[PathBuf], repeats: usize) -> Result<()> {
             let _ = stream_env(Source::Path(f), &opts, &mut |layout, y0, rows| {
                 // As `sh9 coeffs` projects (`input::project_streamed`).
                 let p = proj.get_or_insert_with(|| {
-                    StreamProjector::new(layout.clone()).with_parallel(!opts.decode_thread)
+                    StreamProjector::new(layout.clone()).with_parallel(false)
                 });
                 let _ = p.feed(y0, rows);
             });
