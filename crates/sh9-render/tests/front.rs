@@ -95,7 +95,9 @@ const CUBE_MTL: &str = "newmtl front\nKd 1 0 0\nnewmtl side\nKd 0 1 0\n";
 #[test]
 fn a_front_marked_obj_shows_its_front_by_default() {
     let Some(r) = renderer() else { return };
-    let dir = out_dir("front");
+    // A folder of its own: the tests run in parallel and two of them write
+    // a cube.obj and cube.mtl (one read a half-written .mtl, grey 0.8).
+    let dir = out_dir("front-default-view");
     write(&dir, "cube.mtl", CUBE_MTL);
     let scene = load_scene(&write(&dir, "cube.obj", CUBE_OBJ), None).unwrap();
     let gpu = r.upload(&scene).unwrap();
@@ -118,7 +120,7 @@ fn a_mesh_turned_half_round_shows_its_back_with_the_map_centre_behind() {
     // do not: the cube shows a side face (green) where it showed red, and
     // the image centre still sees the map's centre column (u = 1/2).
     let Some(r) = renderer() else { return };
-    let dir = out_dir("front");
+    let dir = out_dir("front-other-meshes");
     write(&dir, "cube.mtl", CUBE_MTL);
     let mut scene = load_scene(&write(&dir, "cube.obj", CUBE_OBJ), None).unwrap();
     scene.turn_about_y(180.0);
